@@ -1,0 +1,45 @@
+cmake_minimum_required(VERSION 3.25)
+project(mightysim VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(MIGHTYSIM_NATIVE "Compile for the host CPU (-march=native): wider SIMD for the lockstep kernel" ON)
+option(MIGHTYSIM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(MIGHTYSIM_BENCHMARKS "Build the Google Benchmark executable" ON)
+option(MIGHTYSIM_FUZZERS "Build libFuzzer targets (needs clang)" OFF)
+
+# Deterministic floating point: never let the compiler fuse a*b+c into an FMA behind our back,
+# so results do not depend on optimisation level (the same reason Box2D sets it globally).
+add_compile_options(-ffp-contract=off -Wall -Wextra -Wno-missing-field-initializers)
+if(MIGHTYSIM_NATIVE)
+  add_compile_options(-march=native)
+endif()
+if(MIGHTYSIM_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(Boost 1.74 REQUIRED COMPONENTS program_options)
+find_package(fmt REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(GTest REQUIRED)
+
+add_subdirectory(stats)
+add_subdirectory(lib)
+add_subdirectory(reports)
+add_subdirectory(apps)
+
+enable_testing()
+add_subdirectory(tests)
+
+if(MIGHTYSIM_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,73 @@
+#include <fmt/core.h>
+
+#include <boost/program_options/errors.hpp>
+#include <cstdio>
+#include <exception>
+#include <string_view>
+
+#include "commands.hpp"
+#include "mightysim/error.hpp"
+#include "mightysim/stats/error.hpp"
+
+namespace {
+
+struct Command {
+  std::string_view name;
+  int (*run)(const mightysim::cli::Args&);
+  std::string_view summary;
+};
+
+constexpr Command kCommands[] = {
+    {"train", mightysim::cli::run_train, "run one PSO training of a controller"},
+    {"evaluate", mightysim::cli::run_evaluate, "evaluate a saved controller (weights file)"},
+    {"stats", mightysim::cli::run_stats, "statistics on data files (describe, compare, ...)"},
+};
+
+void print_usage(std::FILE* out) {
+  fmt::print(out,
+             "mightysim {}: PSO-trained neural controllers for the MightyMouse two-task robot\n\n"
+             "usage: mightysim COMMAND [OPTIONS]\n\ncommands:\n",
+             MIGHTYSIM_VERSION);
+  for (const auto& c : kCommands) fmt::print(out, "  {:<10} {}\n", c.name, c.summary);
+  fmt::print(out, "\n'mightysim COMMAND --help' lists a command's options.\n");
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 2) {
+    print_usage(stderr);
+    return 2;
+  }
+  const std::string_view first = argv[1];
+  if (first == "--help" || first == "-h" || first == "help") {
+    print_usage(stdout);
+    return 0;
+  }
+  if (first == "--version") {
+    fmt::print("mightysim {}\n", MIGHTYSIM_VERSION);
+    return 0;
+  }
+  for (const auto& command : kCommands) {
+    if (command.name != first) continue;
+    const mightysim::cli::Args args(argv + 2, argv + argc);
+    try {
+      return command.run(args);
+    } catch (const mightysim::InputError& e) {
+      fmt::print(stderr, "mightysim {}: error: {}\n", first, e.what());
+      return 2;
+    } catch (const mightysim::stats::InputError& e) {
+      fmt::print(stderr, "mightysim {}: error: {}\n", first, e.what());
+      return 2;
+    } catch (const boost::program_options::error& e) {
+      fmt::print(stderr, "mightysim {}: error: {}\n", first, e.what());
+      return 2;
+    } catch (const std::exception& e) {
+      fmt::print(stderr, "mightysim {}: internal error: {}\n", first, e.what());
+      return 1;
+    }
+  }
+  fmt::print(stderr, "mightysim: unknown command '{}'\n\n", first);
+  print_usage(stderr);
+  return 2;
+}

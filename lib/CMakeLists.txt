@@ -1,0 +1,18 @@
+# The engine: world, robot, controllers, PSO, fitness and the experiment glue.
+add_library(mightysim_lib
+  src/config_loader.cpp
+  src/evaluator.cpp
+  src/io.cpp
+  src/model.cpp
+  src/network.cpp
+  src/parameters.cpp
+  src/pso.cpp
+  src/training.cpp
+  src/trial_files.cpp
+)
+add_library(mightysim::lib ALIAS mightysim_lib)
+target_include_directories(mightysim_lib PUBLIC include)
+target_link_libraries(mightysim_lib PUBLIC Eigen3::Eigen Boost::program_options fmt::fmt nlohmann_json::nlohmann_json)
+# GCC 12 reports false "uninitialized" warnings inside its own AVX-512 intrinsics headers when
+# Eigen's packet code is inlined (a known GCC issue); they say nothing about our code.
+set_source_files_properties(src/evaluator.cpp PROPERTIES COMPILE_OPTIONS "-Wno-maybe-uninitialized;-Wno-uninitialized")

@@ -1,0 +1,60 @@
+#pragma once
+// The simulation kernel: evaluates many controllers at once, in lockstep, on one world.
+#include <cstdint>
+#include <memory>
+#include <span>
+#include <vector>
+
+#include "mightysim/model.hpp"
+#include "mightysim/network.hpp"
+
+namespace mightysim {
+
+// The outcome of one two-phase evaluation (paper text): fitness = coverage + charge.
+struct EpisodeResult {
+  double fitness = 0;      // coverage + charge
+  double coverage = 0;     // cells + coverage_bonus
+  double charge = 0;       // charge_bonus
+  int cells = 0;           // cells marked when phase 1 ended
+  int coverage_bonus = 0;  // coverage_steps - j when the target was reached at 0-based step j
+  int charge_bonus = 0;    // charge_steps - j when in the charger after 0-based step j
+  int steps_coverage = 0;  // moves made in phase 1
+  int steps_charge = 0;    // moves made in phase 2
+  friend bool operator==(const EpisodeResult&, const EpisodeResult&) = default;
+};
+
+enum class Phase : std::uint8_t { coverage = 1, charge = 2 };
+
+// One recorded move: the position after it and the phase it belongs to.
+struct PathPoint {
+  double x = 0, y = 0;
+  Phase phase = Phase::coverage;
+};
+
+namespace detail {
+struct KernelState;
+}
+
+class Evaluator {
+ public:
+  explicit Evaluator(const ModelConfig& config);
+  ~Evaluator();
+  Evaluator(Evaluator&&) noexcept;
+  Evaluator& operator=(Evaluator&&) noexcept;
+
+  const NetworkShape& shape() const { return shape_; }
+
+  // Evaluates `count = results.size()` networks whose weights are the rows of `positions`
+  // (count x shape().weight_count(), row-major). Each evaluation starts from a clean state, so
+  // a network's result does not depend on the others in the batch or on earlier calls.
+  void evaluate(std::span<const double> positions, std::span<EpisodeResult> results);
+
+  // Evaluates one network through the same kernel; appends each move to `path` when given.
+  EpisodeResult evaluate_one(std::span<const double> weights, std::vector<PathPoint>* path = nullptr);
+
+ private:
+  NetworkShape shape_;
+  std::unique_ptr<detail::KernelState> state_;
+};
+
+}  // namespace mightysim

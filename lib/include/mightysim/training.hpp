@@ -1,0 +1,56 @@
+#pragma once
+// A training problem: the simulator and a network shape make the PSO objective.
+#include <atomic>
+#include <cstdint>
+#include <functional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "mightysim/evaluator.hpp"
+#include "mightysim/model.hpp"
+#include "mightysim/network.hpp"
+
+namespace mightysim {
+
+// One row of generations.csv.
+struct GenerationLog {
+  int generation = 0;
+  double gbest_fitness = 0;
+  double gbest_coverage = 0;
+  double gbest_charge = 0;
+  double population_mean = 0;
+  double population_best = 0;
+};
+
+struct TrainingResult {
+  std::uint64_t seed = 0;
+  Weights best;                      // the all-time global best
+  EpisodeResult best_result;         // its evaluation (recorded when it became gbest)
+  std::vector<PathPoint> best_path;  // its path, re-evaluated from a clean state
+};
+
+// Thrown when the cancel flag is raised between generations.
+class Cancelled : public std::runtime_error {
+ public:
+  Cancelled() : std::runtime_error("cancelled") {}
+};
+
+// Runs one PSO training. `on_generation` sees every generation as it finishes (stream it; the
+// result does not keep them). The gbest's path is re-evaluated through the same kernel and
+// must reproduce its recorded fitness bit for bit.
+TrainingResult train(const ModelConfig& config, std::uint64_t seed,
+                     const std::function<void(const GenerationLog&)>& on_generation,
+                     const std::atomic<bool>* cancel = nullptr);
+
+// generations.csv: header and one line per generation (numbers in shortest round-trip form).
+std::string generations_csv_header();
+std::string generations_csv_line(const GenerationLog& log);
+// best_path.tsv: header `x<TAB>y<TAB>phase`, numbers as %.17g, phase `coverage` or `charge`.
+std::string format_best_path(const std::vector<PathPoint>& path);
+// The paper's r{k}besthist{D}.txt: `x<TAB>y` lines with %f, as the listing's WriteHistory.
+std::string format_paper_path(const std::vector<PathPoint>& path);
+// The paper's run{k}d{D}.txt: one gbest fitness per line.
+std::string paper_fitness_line(const GenerationLog& log);
+
+}  // namespace mightysim

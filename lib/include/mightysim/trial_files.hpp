@@ -1,0 +1,18 @@
+#pragma once
+#include <filesystem>
+#include <string>
+
+#include "mightysim/model.hpp"
+#include "mightysim/training.hpp"
+
+namespace mightysim {
+
+// summary.json of a trial: seed, final fitness and its components, steps (no wall times).
+std::string trial_summary_json(const ModelConfig& config, const TrainingResult& result);
+
+// Writes generations.csv, best.weights, best_path.tsv and summary.json into `dir`, each
+// atomically; summary.json goes last, so its presence marks a complete trial.
+void write_trial_files(const std::filesystem::path& dir, const ModelConfig& config, const TrainingResult& result,
+                       const std::string& generations_csv);
+
+}  // namespace mightysim

@@ -1,0 +1,115 @@
+#include "mightysim/config_loader.hpp"
+
+#include <fmt/core.h>
+
+#include <fstream>
+#include <sstream>
+
+#include "mightysim/error.hpp"
+#include "mightysim/io.hpp"
+
+namespace mightysim {
+
+void add_parameter_options(po::options_description& description, const std::vector<Parameter>& table) {
+  for (const auto& p : table)
+    description.add_options()(p.key.c_str(), po::value<std::vector<std::string>>(), p.help.c_str());
+}
+
+std::string OptionSources::where(const std::string& key) const {
+  if (from_command_line.count(key) || config_path.empty()) return "command line";
+  const int line = find_key_line(config_path, key);
+  return line > 0 ? fmt::format("{}:{}", config_path, line) : config_path;
+}
+
+void parse_command_line(const std::vector<std::string>& args, const po::options_description& description,
+                        po::variables_map& vm, OptionSources& sources) {
+  const po::parsed_options parsed = po::command_line_parser(args).options(description).run();
+  for (const auto& option : parsed.options) sources.from_command_line.insert(option.string_key);
+  po::store(parsed, vm);
+}
+
+int find_key_line(const std::string& path, const std::string& key) {
+  std::ifstream in(path);
+  const auto dot = key.find('.');
+  const std::string section = dot == std::string::npos ? "" : key.substr(0, dot);
+  const std::string name = dot == std::string::npos ? key : key.substr(dot + 1);
+  std::string line, current;
+  int number = 0;
+  while (std::getline(in, line)) {
+    ++number;
+    const auto first = line.find_first_not_of(" \t");
+    if (first == std::string::npos) continue;
+    if (line[first] == '[') {
+      const auto close = line.find(']', first);
+      current = line.substr(first + 1, close == std::string::npos ? std::string::npos : close - first - 1);
+      continue;
+    }
+    const auto eq = line.find('=');
+    if (eq == std::string::npos) continue;
+    std::string k = line.substr(first, eq - first);
+    k.erase(k.find_last_not_of(" \t") + 1);
+    if (current == section && k == name) return number;
+  }
+  return 0;
+}
+
+void parse_config_file(const std::string& path, const po::options_description& file_options, po::variables_map& vm,
+                       OptionSources& sources) {
+  sources.config_path = path;
+  const std::string text = read_file(path);
+  if (text.find_first_not_of(" \t\r\n") == std::string::npos)
+    throw InputError(fmt::format("{}: the config file is empty", path));
+  if (text.find('\0') != std::string::npos)
+    throw InputError(fmt::format("{}: not a text file (contains NUL bytes)", path));
+  std::istringstream in(text);
+  try {
+    po::store(po::parse_config_file(in, file_options, false), vm);
+  } catch (const po::error& e) {
+    // Boost names the option but not the line; find the line ourselves where we can.
+    std::string message = e.what();
+    if (const auto* unknown = dynamic_cast<const po::unknown_option*>(&e)) {
+      const std::string key = unknown->get_option_name();
+      const int line = find_key_line(path, key);
+      throw InputError(fmt::format("{}{}: unknown key '{}'", path, line > 0 ? fmt::format(":{}", line) : "", key));
+    }
+    throw InputError(fmt::format("{}: {}", path, message));
+  }
+}
+
+ModelConfig build_model_config(const po::variables_map& vm, const OptionSources& sources) {
+  ModelConfig config;
+  for (const auto& p : model_parameters()) {
+    if (!vm.count(p.key)) continue;
+    const auto& values = vm[p.key].as<std::vector<std::string>>();
+    try {
+      if (!p.repeatable && values.size() > 1)
+        throw InputError(fmt::format("{}: given {} times (a duplicate key); give it once", p.key, values.size()));
+      p.set(config, values);
+    } catch (const InputError& e) {
+      throw InputError(fmt::format("{}: {}", sources.where(p.key), e.what()));
+    }
+  }
+  try {
+    config.validate();
+  } catch (const InputError& e) {
+    // validate() messages start with the key; cite its source.
+    const std::string message = e.what();
+    const std::string key = message.substr(0, message.find_first_of(" :"));
+    const std::string base_key = key.substr(0, key.find('#'));
+    throw InputError(fmt::format("{}: {}", find_parameter(base_key) ? sources.where(base_key) : sources.config_path.empty() ? "command line" : sources.config_path, message));
+  }
+  return config;
+}
+
+std::string describe_parameters(const std::vector<Parameter>& table, const ModelConfig& defaults) {
+  std::string out;
+  for (const auto& p : table) {
+    std::string value;
+    for (const auto& v : p.get(defaults)) value += (value.empty() ? "" : "; ") + v;
+    out += fmt::format("  --{:<24} default {}{}\n", p.key, value, p.repeatable ? " (repeatable)" : "");
+    out += fmt::format("  {:<26} {}; range {}{}\n", "", p.help, p.range, p.unit.empty() ? "" : "; unit: " + p.unit);
+  }
+  return out;
+}
+
+}  // namespace mightysim

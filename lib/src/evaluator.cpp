@@ -1,0 +1,372 @@
+// The lockstep kernel. One robot step depends on the previous one, so a single robot is
+// latency-bound; the particles of a generation are independent chains, so the kernel steps
+// kLanes of them at once in SIMD lanes (Eigen fixed-size arrays, weights stored
+// [input][hidden][lane]). Every operation is element-wise, so a lane's arithmetic does not depend
+// on the lane it sits in or on its neighbours: a network evaluated alone gives bit-identical
+// results to the same network in a batch. Finished lanes are compacted away so that the
+// remaining ones fill as few blocks as possible.
+#include "mightysim/evaluator.hpp"
+
+#include <Eigen/Core>
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+
+namespace mightysim {
+
+namespace detail {
+
+constexpr int kLanes = 8;
+using Lane = Eigen::Array<double, kLanes, 1>;
+
+constexpr double kTwoPi = 2 * std::numbers::pi;
+
+// sin and cos of x in [0, 2*pi), vectorised: Cody-Waite reduction to r in [-pi/4, pi/4] by the
+// nearest multiple of pi/2, then the Cephes minimax polynomials (about 1 ulp). Eigen 3.4 has
+// no double-precision vector sin/cos, and libm's scalar sincos would dominate the step.
+inline void sincos_vector(const Lane& x, Lane& sin_out, Lane& cos_out) {
+  constexpr double kTwoOverPi = 0.63661977236758134308;
+  constexpr double kPiOver2Hi = 1.57079632679489655800e+00;  // pi/2 rounded to double
+  constexpr double kPiOver2Lo = 6.12323399573676603587e-17;  // pi/2 - kPiOver2Hi
+  const Lane q = (x * kTwoOverPi + 0.5).floor();
+  const Lane r = (x - q * kPiOver2Hi) - q * kPiOver2Lo;
+  const Lane z = r * r;
+  const Lane sin_r =
+      r + r * z *
+              (((((1.58962301576546568060e-10 * z - 2.50507477628578072866e-8) * z +
+                  2.75573136213857245213e-6) *
+                     z -
+                 1.98412698295895385996e-4) *
+                    z +
+                8.33333333332211858878e-3) *
+                   z -
+               1.66666666666666307295e-1);
+  const Lane cos_r =
+      1.0 - 0.5 * z +
+      z * z *
+          (((((-1.13585365213876817300e-11 * z + 2.08757008419747316778e-9) * z -
+              2.75573141792967388112e-7) *
+                 z +
+             2.48015872888517045348e-5) *
+                z -
+            1.38888888888730564116e-3) *
+               z +
+           4.16666666666665929218e-2);
+  const Lane quadrant = q - 4.0 * (q * 0.25).floor();  // q mod 4, in {0, 1, 2, 3}
+  const auto swap = (quadrant == 1.0) || (quadrant == 3.0);
+  const Lane s = swap.select(cos_r, sin_r);
+  const Lane c = swap.select(sin_r, cos_r);
+  sin_out = (quadrant >= 2.0).select(-s, s);
+  cos_out = ((quadrant == 1.0) || (quadrant == 2.0)).select(-c, c);
+}
+
+inline Lane sigmoid(const Lane& x, MathMode math) {
+  if (math == MathMode::vector) return (1.0 + (-x).exp()).inverse();
+  Lane out;
+  for (int k = 0; k < kLanes; ++k) out[k] = 1.0 / (1.0 + std::exp(-x[k]));
+  return out;
+}
+
+// Input slots of the network (NetworkShape order).
+enum Input : int { kBattery = 0, kDx, kDy, kLeftWhisker, kRightWhisker, kIr, kFirstDelaySlot };
+
+struct KernelState {
+  // Model constants.
+  ModelConfig config;
+  NetworkShape shape;
+  int inputs = 0, hidden = 0;
+  int columns = 0, rows = 0, words_per_lane = 0, target = 0;
+  double cos_whisker = 1, sin_whisker = 0;
+
+  // Lane storage; slot s lives in block s / kLanes, lane s % kLanes.
+  int blocks = 0;
+  std::vector<Lane> in;      // [block][input]
+  std::vector<Lane> w_ih;    // [block][input][hidden]
+  std::vector<Lane> w_ho;    // [block][hidden][output]
+  std::vector<Lane> x, y, heading, cos_h, sin_h;  // [block]
+  std::vector<Lane> hidden_act;                   // scratch, [hidden]
+
+  // Per-slot scalar state.
+  std::vector<int> particle;  // which result this slot writes
+  std::vector<Phase> phase;
+  std::vector<int> step;  // 0-based step within the current phase
+  std::vector<EpisodeResult> result;
+  std::vector<std::uint64_t> visited;  // [slot][word] coverage bitmap
+
+  explicit KernelState(const ModelConfig& model) : config(model), shape(NetworkShape::from(model.network)) {
+    inputs = shape.inputs();
+    hidden = shape.hidden;
+    columns = model.world.columns();
+    rows = model.world.rows();
+    words_per_lane = (columns * rows + 63) / 64;
+    target = model.coverage_target();
+    cos_whisker = std::cos(model.robot.whisker_angle);
+    sin_whisker = std::sin(model.robot.whisker_angle);
+    hidden_act.resize(hidden);
+  }
+
+  void reserve(int count) {
+    blocks = (count + kLanes - 1) / kLanes;
+    in.assign(static_cast<std::size_t>(blocks) * inputs, Lane::Zero());
+    w_ih.assign(static_cast<std::size_t>(blocks) * inputs * hidden, Lane::Zero());
+    w_ho.assign(static_cast<std::size_t>(blocks) * hidden * NetworkShape::kOutputs, Lane::Zero());
+    for (auto* v : {&x, &y, &heading, &cos_h, &sin_h}) v->assign(blocks, Lane::Zero());
+    const std::size_t slots = static_cast<std::size_t>(blocks) * kLanes;
+    particle.assign(slots, -1);
+    phase.assign(slots, Phase::coverage);
+    step.assign(slots, 0);
+    result.assign(slots, EpisodeResult{});
+    visited.assign(slots * words_per_lane, 0);
+  }
+
+  // Loads a network into a slot and resets everything an evaluation starts from.
+  void load(int slot, int which, std::span<const double> weights) {
+    const int b = slot / kLanes, k = slot % kLanes;
+    const int n_ih = inputs * hidden;
+    for (int j = 0; j < n_ih; ++j) w_ih[static_cast<std::size_t>(b) * n_ih + j][k] = weights[j];
+    const int n_ho = hidden * NetworkShape::kOutputs;
+    for (int j = 0; j < n_ho; ++j) w_ho[static_cast<std::size_t>(b) * n_ho + j][k] = weights[n_ih + j];
+    Lane* lane_in = &in[static_cast<std::size_t>(b) * inputs];
+    for (int i = 0; i < inputs; ++i) lane_in[i][k] = 0;  // delay lines start at 0
+    lane_in[kBattery][k] = 1;                            // text: battery "high" in coverage
+    if (shape.bias) lane_in[inputs - 1][k] = 1;
+    const Pose& start = config.world.start;
+    x[b][k] = start.x;
+    y[b][k] = start.y;
+    heading[b][k] = start.heading;
+    particle[slot] = which;
+    phase[slot] = Phase::coverage;
+    step[slot] = 0;
+    result[slot] = EpisodeResult{};
+    std::fill_n(visited.begin() + static_cast<std::ptrdiff_t>(slot) * words_per_lane, words_per_lane, 0);
+  }
+
+  // Heading vector, whiskers and IR of a block at its current pose.
+  void sense(int b) {
+    Lane& c = cos_h[b];
+    Lane& s = sin_h[b];
+    if (config.numerics.math == MathMode::vector) {
+      sincos_vector(heading[b], s, c);
+    } else {
+      for (int k = 0; k < kLanes; ++k) {
+        c[k] = std::cos(heading[b][k]);
+        s[k] = std::sin(heading[b][k]);
+      }
+    }
+    const double length = config.robot.whisker_length;
+    // The robot's own left is counter-clockwise: heading + angle.
+    const Lane left_dx = c * cos_whisker - s * sin_whisker;
+    const Lane left_dy = s * cos_whisker + c * sin_whisker;
+    const Lane right_dx = c * cos_whisker + s * sin_whisker;
+    const Lane right_dy = s * cos_whisker - c * sin_whisker;
+    Lane* lane_in = &in[static_cast<std::size_t>(b) * inputs];
+    lane_in[kLeftWhisker] = touching(x[b] + length * left_dx, y[b] + length * left_dy);
+    lane_in[kRightWhisker] = touching(x[b] + length * right_dx, y[b] + length * right_dy);
+    const Rect& ch = config.world.charger;
+    lane_in[kIr] = (x[b] >= ch.x0 && x[b] <= ch.x1 && y[b] >= ch.y0 && y[b] <= ch.y1).select(Lane::Constant(1), Lane::Constant(-1));
+  }
+
+  // +1 where a whisker point is outside the world (strictly) or inside an obstacle (closed).
+  Lane touching(const Lane& px, const Lane& py) const {
+    const WorldConfig& w = config.world;
+    auto hit = (px < 0.0 || px > w.width || py < 0.0 || py > w.height).eval();
+    for (const Rect& o : w.obstacles) hit = (hit || (px >= o.x0 && px <= o.x1 && py >= o.y0 && py <= o.y1)).eval();
+    return hit.select(Lane::Constant(1), Lane::Constant(-1));
+  }
+
+  // Network forward, delay lines, kinematics and sensors for one block.
+  void step_block(int b) {
+    Lane* lane_in = &in[static_cast<std::size_t>(b) * inputs];
+    const Lane* wi = &w_ih[static_cast<std::size_t>(b) * inputs * hidden];
+    const Lane* wo = &w_ho[static_cast<std::size_t>(b) * hidden * NetworkShape::kOutputs];
+    const MathMode math = config.numerics.math;
+    for (int h = 0; h < hidden; ++h) {
+      Lane sum = wi[h] * lane_in[0];
+      for (int i = 1; i < inputs; ++i) sum += wi[i * hidden + h] * lane_in[i];
+      hidden_act[h] = sigmoid(sum, math);
+    }
+    Lane out0 = wo[0] * hidden_act[0];
+    Lane out1 = wo[1] * hidden_act[0];
+    for (int h = 1; h < hidden; ++h) {
+      out0 += wo[h * 2] * hidden_act[h];
+      out1 += wo[h * 2 + 1] * hidden_act[h];
+    }
+    out0 = sigmoid(out0, math);
+    out1 = sigmoid(out1, math);
+    // Delay lines hold the sigmoid outputs, most recent first.
+    for (int d = shape.delay - 1; d >= 1; --d) {
+      lane_in[kFirstDelaySlot + 2 * d] = lane_in[kFirstDelaySlot + 2 * (d - 1)];
+      lane_in[kFirstDelaySlot + 2 * d + 1] = lane_in[kFirstDelaySlot + 2 * (d - 1) + 1];
+    }
+    if (shape.delay > 0) {
+      lane_in[kFirstDelaySlot] = out0;
+      lane_in[kFirstDelaySlot + 1] = out1;
+    }
+
+    // Kinematics (text): turn first, then move by the slower wheel when both wheels agree.
+    const Lane left = 2.0 * out0 - 1.0;
+    const Lane right = 2.0 * out1 - 1.0;
+    Lane h = heading[b] + (right - left) / config.robot.wheelbase;
+    h = h - kTwoPi * (h * (1.0 / kTwoPi)).floor();
+    h = (h >= kTwoPi).select(h - kTwoPi, h);
+    heading[b] = h;
+    const Lane forward = (left > 0.0 && right > 0.0).select(left.min(right), Lane::Zero());
+    const Lane dist = (left < 0.0 && right < 0.0).select(left.max(right), forward);
+    Lane c, s;
+    if (math == MathMode::vector) {
+      sincos_vector(h, s, c);
+    } else {
+      for (int k = 0; k < kLanes; ++k) {
+        c[k] = std::cos(h[k]);
+        s[k] = std::sin(h[k]);
+      }
+    }
+    const WorldConfig& w = config.world;
+    Lane nx = (x[b] + dist * c).max(0.0).min(w.width);
+    Lane ny = (y[b] + dist * s).max(0.0).min(w.height);
+    // An obstacle clamps each coordinate to the side the current position lies on (listing).
+    for (const Rect& o : w.obstacles) {
+      const auto inside = (nx >= o.x0 && nx <= o.x1 && ny >= o.y0 && ny <= o.y1).eval();
+      nx = (inside && x[b] <= o.x0).select(Lane::Constant(o.x0), nx);
+      nx = (inside && x[b] >= o.x1).select(Lane::Constant(o.x1), nx);
+      ny = (inside && y[b] <= o.y0).select(Lane::Constant(o.y0), ny);
+      ny = (inside && y[b] >= o.y1).select(Lane::Constant(o.y1), ny);
+    }
+    lane_in[kDx] = nx - x[b];
+    lane_in[kDy] = ny - y[b];
+    x[b] = nx;
+    y[b] = ny;
+    sense(b);
+  }
+
+  // Column (or row) range whose closed interval [i*cell, (i+1)*cell] contains v.
+  static void cell_range(double v, double cell, int count, int& first, int& last) {
+    int i = static_cast<int>(v / cell);
+    i = std::clamp(i, 0, count - 1);
+    if (i * cell > v && i > 0) --i;  // guard against the division rounding up
+    if ((i + 1) * cell < v && i + 1 < count) ++i;
+    first = last = i;
+    if (i > 0 && v == i * cell) first = i - 1;
+    if (i + 1 < count && v == (i + 1) * cell) last = i + 1;
+  }
+
+  void mark_coverage(int slot, double px, double py) {
+    int c0, c1, r0, r1;
+    const double cell = config.world.cell;
+    cell_range(px, cell, columns, c0, c1);
+    cell_range(py, cell, rows, r0, r1);
+    std::uint64_t* bits = &visited[static_cast<std::size_t>(slot) * words_per_lane];
+    int& cells = result[slot].cells;
+    for (int r = r0; r <= r1; ++r)
+      for (int c = c0; c <= c1; ++c) {
+        const int index = r * columns + c;
+        const std::uint64_t mask = std::uint64_t{1} << (index & 63);
+        if (!(bits[index >> 6] & mask)) {
+          bits[index >> 6] |= mask;
+          ++cells;
+        }
+      }
+  }
+
+  // Phase bookkeeping after a move; returns true when the evaluation is over.
+  bool after_move(int slot) {
+    const int b = slot / kLanes, k = slot % kLanes;
+    EpisodeResult& r = result[slot];
+    const FitnessConfig& f = config.fitness;
+    if (phase[slot] == Phase::coverage) {
+      mark_coverage(slot, x[b][k], y[b][k]);
+      const int j = step[slot]++;
+      const bool reached = r.cells >= target;
+      if (!reached && step[slot] < f.coverage_steps) return false;
+      if (reached) r.coverage_bonus = f.coverage_steps - j;
+      r.steps_coverage = j + 1;
+      if (f.charge_steps == 0) return true;
+      phase[slot] = Phase::charge;
+      step[slot] = 0;
+      in[static_cast<std::size_t>(b) * inputs + kBattery][k] = -1;  // text: battery "low"
+      return false;
+    }
+    const int j = step[slot]++;
+    const bool charged = in[static_cast<std::size_t>(b) * inputs + kIr][k] > 0;
+    if (!charged && step[slot] < f.charge_steps) return false;
+    if (charged) r.charge_bonus = f.charge_steps - j;
+    r.steps_charge = j + 1;
+    return true;
+  }
+
+  void finish(EpisodeResult& r) const {
+    r.coverage = r.cells + r.coverage_bonus;
+    r.charge = r.charge_bonus;
+    r.fitness = r.coverage + r.charge;
+  }
+
+  // Moves slot `from` into slot `to` (both state and weights).
+  void move_slot(int from, int to) {
+    const int bf = from / kLanes, kf = from % kLanes, bt = to / kLanes, kt = to % kLanes;
+    const auto copy_lanes = [&](std::vector<Lane>& v, int per_block) {
+      for (int j = 0; j < per_block; ++j)
+        v[static_cast<std::size_t>(bt) * per_block + j][kt] = v[static_cast<std::size_t>(bf) * per_block + j][kf];
+    };
+    copy_lanes(in, inputs);
+    copy_lanes(w_ih, inputs * hidden);
+    copy_lanes(w_ho, hidden * NetworkShape::kOutputs);
+    for (auto* v : {&x, &y, &heading, &cos_h, &sin_h}) (*v)[bt][kt] = (*v)[bf][kf];
+    particle[to] = particle[from];
+    phase[to] = phase[from];
+    step[to] = step[from];
+    result[to] = result[from];
+    std::copy_n(visited.begin() + static_cast<std::ptrdiff_t>(from) * words_per_lane, words_per_lane,
+                visited.begin() + static_cast<std::ptrdiff_t>(to) * words_per_lane);
+  }
+
+  template <bool kRecord>
+  void run(std::span<const double> positions, std::span<EpisodeResult> results, std::vector<PathPoint>* path) {
+    const int count = static_cast<int>(results.size());
+    const std::size_t dim = static_cast<std::size_t>(shape.weight_count());
+    if (positions.size() != count * dim) throw std::invalid_argument("Evaluator: positions size does not match");
+    reserve(count);
+    for (int p = 0; p < count; ++p) load(p, p, positions.subspan(p * dim, dim));
+    for (int b = 0; b < blocks; ++b) sense(b);  // sensors at the start pose, before the first step
+    int active = count;
+    if (config.fitness.coverage_steps <= 0) active = 0;
+    while (active > 0) {
+      const int active_blocks = (active + kLanes - 1) / kLanes;
+      for (int b = 0; b < active_blocks; ++b) step_block(b);
+      for (int slot = active - 1; slot >= 0; --slot) {
+        if constexpr (kRecord) {
+          const Phase recorded = phase[slot];
+          path->push_back({x[0][0], y[0][0], recorded});
+        }
+        if (!after_move(slot)) continue;
+        finish(result[slot]);
+        results[particle[slot]] = result[slot];
+        --active;
+        if (slot != active) move_slot(active, slot);
+      }
+    }
+  }
+};
+
+}  // namespace detail
+
+Evaluator::Evaluator(const ModelConfig& config)
+    : shape_(NetworkShape::from(config.network)), state_(std::make_unique<detail::KernelState>(config)) {}
+Evaluator::~Evaluator() = default;
+Evaluator::Evaluator(Evaluator&&) noexcept = default;
+Evaluator& Evaluator::operator=(Evaluator&&) noexcept = default;
+
+void Evaluator::evaluate(std::span<const double> positions, std::span<EpisodeResult> results) {
+  state_->run<false>(positions, results, nullptr);
+}
+
+EpisodeResult Evaluator::evaluate_one(std::span<const double> weights, std::vector<PathPoint>* path) {
+  EpisodeResult result;
+  if (path)
+    state_->run<true>(weights, std::span(&result, 1), path);
+  else
+    state_->run<false>(weights, std::span(&result, 1), nullptr);
+  return result;
+}
+
+}  // namespace mightysim
