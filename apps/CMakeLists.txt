@@ -3,7 +3,9 @@ add_executable(mightysim
   cli_common.cpp
   cmd_train.cpp
   cmd_evaluate.cpp
+  cmd_report.cpp
   cmd_stats.cpp
+  cmd_study.cpp
 )
 target_link_libraries(mightysim PRIVATE mightysim::lib mightysim::stats fmt::fmt Boost::program_options nlohmann_json::nlohmann_json)
 target_compile_definitions(mightysim PRIVATE MIGHTYSIM_VERSION="${PROJECT_VERSION}")

@@ -11,5 +11,8 @@ using Args = std::vector<std::string>;
 int run_train(const Args& args);
 int run_evaluate(const Args& args);
 int run_stats(const Args& args);
+int run_study(const Args& args);
+int run_merge(const Args& args);
+int run_report(const Args& args);
 
 }  // namespace mightysim::cli

@@ -1,5 +1,9 @@
 include(GoogleTest)
-# Unit tests of lib/ (engine, experiment runner).
+# Unit tests of lib/ (engine).
 add_subdirectory(lib)
 # Unit tests of stats/ (statistics library and its CLI).
 add_subdirectory(stats)
+# Study runner: config, seeding, results folder, resume, shards, merge.
+add_subdirectory(study)
+# Reports: Markdown, CSV, SVG.
+add_subdirectory(reports)
