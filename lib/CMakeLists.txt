@@ -3,6 +3,7 @@ add_library(mightysim_lib
   src/config_loader.cpp
   src/evaluator.cpp
   src/io.cpp
+  src/manifest.cpp
   src/model.cpp
   src/network.cpp
   src/parameters.cpp
