@@ -1,0 +1,15 @@
+#pragma once
+// Everything of the statistics module.
+#include "mightysim/stats/anova.hpp"
+#include "mightysim/stats/bootstrap.hpp"
+#include "mightysim/stats/compare.hpp"
+#include "mightysim/stats/data_reader.hpp"
+#include "mightysim/stats/descriptive.hpp"
+#include "mightysim/stats/effect_size.hpp"
+#include "mightysim/stats/error.hpp"
+#include "mightysim/stats/multiple_testing.hpp"
+#include "mightysim/stats/paper.hpp"
+#include "mightysim/stats/random.hpp"
+#include "mightysim/stats/rank_tests.hpp"
+#include "mightysim/stats/series.hpp"
+#include "mightysim/stats/two_sample.hpp"
