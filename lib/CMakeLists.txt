@@ -8,6 +8,9 @@ add_library(mightysim_lib
   src/network.cpp
   src/parameters.cpp
   src/pso.cpp
+  src/study.cpp
+  src/study_config.cpp
+  src/study_merge.cpp
   src/training.cpp
   src/trial_files.cpp
 )

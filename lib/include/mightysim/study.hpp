@@ -1,0 +1,161 @@
+#pragma once
+// The study runner: named conditions (overrides of a base config) x seeded runs, run in
+// parallel into a results folder (docs/formats.md, "Results folder"), resumable and shardable.
+#include <atomic>
+#include <chrono>
+#include <cstdint>
+#include <filesystem>
+#include <functional>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+#include "mightysim/config_loader.hpp"
+#include "mightysim/manifest.hpp"
+#include "mightysim/model.hpp"
+
+namespace mightysim {
+
+// ---- configuration ([study] section) ----
+
+// One condition: a name and overrides `section.key=value` of the base config.
+struct ConditionSpec {
+  std::string name;
+  std::vector<std::pair<std::string, std::string>>
+      overrides;       // key, value text, in the given order
+  std::string source;  // "FILE:LINE", "command line", "default"
+};
+
+struct StudySettings {
+  std::string name = "study";
+  int runs = 30;                          // [1, 100000] (text: 30)
+  std::uint64_t seed = 1;                 // study seed
+  std::vector<ConditionSpec> conditions;  // empty = default_conditions()
+};
+
+// An entry of the [study] table; the same style as the model parameters (for --help).
+struct StudyParameter {
+  std::string key;  // "study.runs"
+  std::string default_value;
+  std::string unit;
+  std::string range;
+  std::string help;
+  bool repeatable = false;
+};
+const std::vector<StudyParameter>& study_parameters();
+// Adds every [study] key as `--study.key` (values kept as text).
+void add_study_options(po::options_description& description);
+std::string describe_study_parameters();
+
+// The paper's three architectures: ff (network.delay=0), td1 (1), td2 (2).
+std::vector<ConditionSpec> default_conditions();
+// Parses `NAME: section.key=value, section.key=value`. A repeatable key (world.obstacle) may be
+// given several times, or with values separated by ';'. InputError naming `source` otherwise.
+ConditionSpec parse_condition(const std::string& text, const std::string& source);
+// Reads the study.* values of `vm`; messages cite `sources` (file and line of each condition).
+StudySettings build_study_settings(const po::variables_map& vm, const OptionSources& sources);
+
+// Trial seed (docs/formats.md): h = splitmix64(study_seed); h = splitmix64(h ^ fnv1a64(condition));
+// seed = splitmix64(h ^ run).
+std::uint64_t trial_seed(std::uint64_t study_seed, std::string_view condition, int run);
+
+// Resolves every condition on `base`, validates each one's config (InputError naming the
+// condition's source, the key and the value) and lists every trial with its seed.
+Manifest make_manifest(const StudySettings& settings, const ModelConfig& base,
+                       const std::string& program_version);
+// A short human-readable list of what differs between two manifests ("" when none).
+std::string describe_manifest_difference(const Manifest& expected, const Manifest& found);
+
+// ---- shards ----
+
+struct ShardSpec {
+  int index = 1;  // 1-based
+  int count = 1;
+  bool contains(std::size_t trial_index) const {
+    return static_cast<int>(trial_index % count) == index - 1;
+  }
+  std::string text() const;  // "I/N"
+};
+// "I/N" with 1 <= I <= N; InputError otherwise.
+ShardSpec parse_shard(const std::string& text);
+// The Slurm job-array default: I = SLURM_ARRAY_TASK_ID - SLURM_ARRAY_TASK_MIN + 1,
+// N = SLURM_ARRAY_TASK_COUNT; nullopt outside a job array. `getenv` is injectable for tests.
+std::optional<ShardSpec> shard_from_environment(
+    const std::function<const char*(const char*)>& getenv_fn = [](const char* name) {
+      return std::getenv(name);
+    });
+
+// ---- the results folder ----
+
+// Creates DIR (with locks/ and one lock file per trial) and writes the manifest, or checks
+// that an existing one describes the same study. InputError (nothing written) when DIR holds a
+// different study, another program version, or other files but no manifest.
+void prepare_results_folder(const std::filesystem::path& dir, const Manifest& manifest);
+
+// Rebuilds DIR/study.csv and DIR/paper/ from the complete trials (in manifest order), under the
+// folder lock; returns the number of complete trials.
+int rebuild_study_files(const std::filesystem::path& dir, const Manifest& manifest);
+
+// One invocation's line of provenance.jsonl (never used for results).
+struct Provenance {
+  std::string command;  // study, resume, merge
+  std::string start, end;
+  int threads = 0;
+  std::string shard = "1/1";
+  std::string program_version;
+  std::string status;  // complete, incomplete, interrupted
+  std::vector<std::pair<std::string, double>> trial_wall_seconds;  // "cond/runk" -> seconds
+  std::vector<std::string> inputs;                                 // merge only
+};
+std::string provenance_json_line(const Provenance& provenance);
+// Appends one line (O_APPEND, one write) under the folder lock.
+void append_provenance(const std::filesystem::path& dir, const std::string& line);
+std::string utc_now_iso8601();
+int available_cores();
+
+// ---- running ----
+
+struct StudyProgress {
+  int trials_total = 0;             // trials of this shard
+  int trials_complete = 0;          // complete now (before and during this invocation)
+  long long generations_done = 0;   // in this invocation
+  long long generations_total = 0;  // to run in this invocation
+  std::vector<std::pair<std::string, std::optional<double>>>
+      best;  // per condition: best fitness so far
+  double elapsed_seconds = 0;
+};
+
+struct RunOptions {
+  int threads = 1;
+  ShardSpec shard;
+  const std::atomic<bool>* cancel = nullptr;  // raised by a signal handler: stop cleanly
+  std::function<void(const StudyProgress&)> on_progress;  // called from the calling thread
+  std::chrono::milliseconds progress_interval{1000};
+};
+
+struct StudyOutcome {
+  int trials_total = 0;        // in this shard
+  int already_complete = 0;    // complete before this invocation started
+  int completed_by_other = 0;  // finished meanwhile by another process holding their lock
+  std::vector<std::pair<std::string, double>>
+      trial_wall_seconds;            // trials run here, manifest order
+  std::vector<std::string> missing;  // trials of this shard still incomplete at the end
+  bool cancelled = false;
+};
+
+// Runs the shard's missing trials on `threads` workers. Each trial takes its flock, trains with
+// its own engine and writes its files atomically; trials locked by another process are waited
+// for (and taken over if that process dies). Returns when all are complete or on cancel;
+// rethrows the first error of a trial after stopping the others.
+StudyOutcome run_trials(const std::filesystem::path& dir, const Manifest& manifest,
+                        const RunOptions& options);
+
+// Joins results folders of one study (same config_hash and program version) into `out`, which
+// must not hold a study yet. Every trial must be complete in exactly one input. InputError
+// listing the duplicates or missing trials otherwise, before anything is written.
+void merge_results(const std::vector<std::filesystem::path>& inputs,
+                   const std::filesystem::path& out, const std::string& program_version);
+
+}  // namespace mightysim

@@ -1,0 +1,484 @@
+// The results folder (locks, study.csv, paper/, provenance) and the parallel trial runner.
+#include "mightysim/study.hpp"
+
+#include <fcntl.h>
+#include <fmt/core.h>
+#include <sched.h>
+#include <sys/file.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <charconv>
+#include <cstdio>
+#include <cstring>
+#include <ctime>
+#include <latch>
+#include <mutex>
+#include <nlohmann/json.hpp>
+#include <thread>
+
+#include "mightysim/error.hpp"
+#include "mightysim/io.hpp"
+#include "mightysim/training.hpp"
+#include "mightysim/trial_files.hpp"
+
+namespace mightysim {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+[[noreturn]] void system_error(const std::string& what, const fs::path& path) {
+  throw std::runtime_error(fmt::format("{}: {}: {}", path.string(), what, std::strerror(errno)));
+}
+
+// An exclusive flock on a lock file. The kernel drops it when the descriptor closes or the
+// process dies (kill -9 included), so no stale lock can survive a crash. Lock files are never
+// deleted: unlinking a lock file while another process waits on it would let two processes
+// hold "the same" lock on different inodes.
+class FileLock {
+ public:
+  // nullopt when another process holds it.
+  static std::optional<FileLock> try_acquire(const fs::path& path) {
+    return acquire(path, LOCK_EX | LOCK_NB);
+  }
+  static FileLock acquire_blocking(const fs::path& path) { return *acquire(path, LOCK_EX); }
+
+  FileLock(FileLock&& other) noexcept : fd_(std::exchange(other.fd_, -1)) {}
+  FileLock& operator=(FileLock&& other) noexcept {
+    if (this != &other) {
+      if (fd_ >= 0) ::close(fd_);
+      fd_ = std::exchange(other.fd_, -1);
+    }
+    return *this;
+  }
+  ~FileLock() {
+    if (fd_ >= 0) ::close(fd_);  // releases the lock
+  }
+
+ private:
+  explicit FileLock(int fd) : fd_(fd) {}
+  static std::optional<FileLock> acquire(const fs::path& path, int operation) {
+    const int fd = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+    if (fd < 0) system_error("cannot open the lock file", path);
+    while (::flock(fd, operation) != 0) {
+      if (errno == EINTR) continue;
+      const int saved = errno;
+      ::close(fd);
+      if (saved == EWOULDBLOCK) return std::nullopt;
+      errno = saved;
+      system_error("cannot lock", path);
+    }
+    return FileLock(fd);
+  }
+  int fd_;
+};
+
+fs::path study_lock_path(const fs::path& dir) {
+  return dir / "locks" / "study.lock";
+}
+fs::path trial_lock_path(const fs::path& dir, const ManifestTrial& t) {
+  return dir / "locks" / t.condition / fmt::format("run{}.lock", t.run);
+}
+
+// Writes a large file (study.csv) piece by piece into a temporary file, then renames it, so
+// memory stays bounded and readers never see a half-written file.
+class StreamingFile {
+ public:
+  explicit StreamingFile(fs::path path)
+      : path_(std::move(path)), tmp_(path_.string() + fmt::format(".tmp.{}", ::getpid())) {
+    file_ = std::fopen(tmp_.c_str(), "wb");
+    if (!file_) system_error("cannot create a temporary file", tmp_);
+  }
+  ~StreamingFile() {
+    if (file_) {
+      std::fclose(file_);
+      ::unlink(tmp_.c_str());
+    }
+  }
+  void write(std::string_view text) {
+    if (std::fwrite(text.data(), 1, text.size(), file_) != text.size())
+      system_error("write failed", tmp_);
+  }
+  void commit() {
+    if (std::fflush(file_) != 0 || ::fsync(::fileno(file_)) != 0)
+      system_error("flush failed", tmp_);
+    const int rc = std::fclose(file_);
+    file_ = nullptr;
+    if (rc != 0) system_error("close failed", tmp_);
+    if (::rename(tmp_.c_str(), path_.c_str()) != 0) system_error("rename failed", path_);
+  }
+
+ private:
+  fs::path path_, tmp_;
+  std::FILE* file_ = nullptr;
+};
+
+// Temporary files left by a process killed while writing (`NAME.tmp.PID`).
+void remove_stale_temporaries(const fs::path& dir) {
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec)) return;
+  for (const auto& entry : fs::directory_iterator(dir, ec))
+    if (entry.is_regular_file(ec) &&
+        entry.path().filename().string().find(".tmp.") != std::string::npos)
+      fs::remove(entry.path(), ec);
+}
+
+void check_same_study(const fs::path& dir, const Manifest& found, const Manifest& expected) {
+  if (found.program_version != expected.program_version)
+    throw InputError(fmt::format(
+        "{}: was made by mightysim {}, this is {}; results would not be comparable: use "
+        "mightysim {} or a new folder",
+        dir.string(), found.program_version, expected.program_version, found.program_version));
+  if (found.config_hash != expected.config_hash)
+    throw InputError(
+        fmt::format("{}: holds a different study (config_hash {}, this config {}): {}; use a new "
+                    "--out, or --resume DIR without changing the config",
+                    dir.string(), found.config_hash, expected.config_hash,
+                    describe_manifest_difference(found, expected)));
+}
+
+std::string condition_delay(const Manifest& m, const ManifestCondition& c) {
+  const auto it = c.config.find("network.delay");
+  if (it == c.config.end())
+    throw InputError(fmt::format("manifest: condition {} has no network.delay", c.name));
+  (void)m;
+  return it->second;
+}
+
+std::vector<PathPoint> parse_best_path(const std::string& text, const fs::path& source) {
+  std::vector<PathPoint> path;
+  std::size_t pos = text.find('\n');  // skip the header
+  int line = 1;
+  while (pos != std::string::npos && pos + 1 < text.size()) {
+    const std::size_t start = pos + 1;
+    pos = text.find('\n', start);
+    const std::string_view row(text.data() + start,
+                               (pos == std::string::npos ? text.size() : pos) - start);
+    ++line;
+    PathPoint p;
+    const auto tab1 = row.find('\t'), tab2 = row.find('\t', tab1 + 1);
+    if (tab1 == std::string_view::npos || tab2 == std::string_view::npos)
+      throw InputError(fmt::format("{}:{}: expected x<TAB>y<TAB>phase", source.string(), line));
+    const auto x = std::from_chars(row.data(), row.data() + tab1, p.x);
+    const auto y = std::from_chars(row.data() + tab1 + 1, row.data() + tab2, p.y);
+    if (x.ec != std::errc() || y.ec != std::errc())
+      throw InputError(fmt::format("{}:{}: not a number", source.string(), line));
+    p.phase = row.substr(tab2 + 1) == "charge" ? Phase::charge : Phase::coverage;
+    path.push_back(p);
+  }
+  return path;
+}
+
+std::string trial_key(const ManifestTrial& t) {
+  return fmt::format("{}/run{}", t.condition, t.run);
+}
+
+}  // namespace
+
+void prepare_results_folder(const fs::path& dir, const Manifest& manifest) {
+  std::error_code ec;
+  if (fs::exists(dir, ec) && !fs::is_directory(dir, ec))
+    throw InputError(fmt::format("{}: exists and is not a directory", dir.string()));
+  if (fs::exists(dir / "manifest.json", ec)) {
+    check_same_study(dir, read_manifest(dir), manifest);
+  } else if (fs::is_directory(dir, ec)) {
+    for (const auto& entry : fs::directory_iterator(dir, ec))
+      if (entry.path().filename() != "locks")
+        throw InputError(
+            fmt::format("{}: exists and holds files ({}) but no manifest.json; give a new or empty "
+                        "folder",
+                        dir.string(), entry.path().filename().string()));
+  }
+  fs::create_directories(dir / "locks", ec);
+  if (ec)
+    throw InputError(
+        fmt::format("{}: cannot create the results folder: {}", dir.string(), ec.message()));
+  const FileLock lock = FileLock::acquire_blocking(study_lock_path(dir));
+  // Another process (a shard on the same folder) may have written it since the check above.
+  if (fs::exists(dir / "manifest.json", ec))
+    check_same_study(dir, read_manifest(dir), manifest);
+  else
+    write_manifest(dir, manifest);
+  for (const auto& c : manifest.conditions) fs::create_directories(dir / "locks" / c.name);
+  for (const auto& t : manifest.trials) {
+    const int fd = ::open(trial_lock_path(dir, t).c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+    if (fd < 0) system_error("cannot create the lock file", trial_lock_path(dir, t));
+    ::close(fd);
+  }
+}
+
+int rebuild_study_files(const fs::path& dir, const Manifest& manifest) {
+  const FileLock lock = FileLock::acquire_blocking(study_lock_path(dir));
+  remove_stale_temporaries(dir);
+  StreamingFile csv(dir / "study.csv");
+  csv.write(
+      "condition,run,generation,gbest_fitness,gbest_coverage,gbest_charge,population_mean,"
+      "population_best\n");
+  const std::string header = generations_csv_header();
+  int complete = 0;
+  for (const auto& c : manifest.conditions) {
+    const fs::path paper = dir / "paper" / c.name;
+    remove_stale_temporaries(paper);
+    const std::string delay = condition_delay(manifest, c);
+    for (int k = 0; k < manifest.runs; ++k) {
+      if (!trial_complete(dir, c.name, k)) continue;
+      ++complete;
+      const fs::path trial = trial_directory(dir, c.name, k);
+      const std::string generations = read_file(trial / "generations.csv");
+      if (generations.compare(0, header.size(), header) != 0)
+        throw InputError(
+            fmt::format("{}: unexpected header", (trial / "generations.csv").string()));
+      const std::string prefix = fmt::format("{},{},", c.name, k);
+      std::string fitness_lines;
+      for (std::size_t pos = header.size(); pos < generations.size();) {
+        auto end = generations.find('\n', pos);
+        if (end == std::string::npos) end = generations.size();
+        const std::string_view row(generations.data() + pos, end - pos);
+        csv.write(prefix);
+        csv.write(row);
+        csv.write("\n");
+        // The paper's run{k}d{D}.txt holds gbest_fitness, the second column, as written.
+        const auto c1 = row.find(',');
+        const auto c2 = row.find(',', c1 + 1);
+        fitness_lines.append(row.substr(c1 + 1, c2 - c1 - 1));
+        fitness_lines += '\n';
+        pos = end + 1;
+      }
+      fs::create_directories(paper);
+      write_file_atomically(paper / fmt::format("run{}d{}.txt", k, delay), fitness_lines);
+      const fs::path path_file = trial / "best_path.tsv";
+      write_file_atomically(paper / fmt::format("r{}besthist{}.txt", k, delay),
+                            format_paper_path(parse_best_path(read_file(path_file), path_file)));
+    }
+  }
+  csv.commit();
+  return complete;
+}
+
+std::string utc_now_iso8601() {
+  const std::time_t now = std::time(nullptr);
+  std::tm tm{};
+  ::gmtime_r(&now, &tm);
+  char buffer[32];
+  std::strftime(buffer, sizeof buffer, "%Y-%m-%dT%H:%M:%SZ", &tm);
+  return buffer;
+}
+
+int available_cores() {
+  cpu_set_t set;
+  if (::sched_getaffinity(0, sizeof set, &set) == 0) return std::max(1, CPU_COUNT(&set));
+  return std::max(1u, std::thread::hardware_concurrency());
+}
+
+std::string provenance_json_line(const Provenance& p) {
+  nlohmann::ordered_json j;
+  char host[256] = {};
+  ::gethostname(host, sizeof host - 1);
+  j["command"] = p.command;
+  j["start"] = p.start;
+  j["end"] = p.end;
+  j["host"] = host;
+  j["threads"] = p.threads;
+  j["shard"] = p.shard;
+#if defined(__clang__)
+  j["compiler"] = fmt::format("Clang {}", __clang_version__);
+#elif defined(__GNUC__)
+  j["compiler"] = fmt::format("GCC {}", __VERSION__);
+#else
+  j["compiler"] = "unknown";
+#endif
+  j["program_version"] = p.program_version;
+  j["status"] = p.status;
+  j["trials_run"] = p.trial_wall_seconds.size();
+  nlohmann::ordered_json walls = nlohmann::ordered_json::object();
+  for (const auto& [k, s] : p.trial_wall_seconds) walls[k] = s;
+  j["trial_wall_seconds"] = walls;
+  if (!p.inputs.empty()) j["inputs"] = p.inputs;
+  return j.dump() + "\n";
+}
+
+void append_provenance(const fs::path& dir, const std::string& line) {
+  const FileLock lock = FileLock::acquire_blocking(study_lock_path(dir));
+  const fs::path path = dir / "provenance.jsonl";
+  const int fd = ::open(path.c_str(), O_WRONLY | O_APPEND | O_CREAT | O_CLOEXEC, 0644);
+  if (fd < 0) system_error("cannot open", path);
+  // One write() of the whole line: appends from several processes never interleave.
+  const ssize_t n = ::write(fd, line.data(), line.size());
+  const int saved = errno;
+  ::fsync(fd);
+  ::close(fd);
+  errno = saved;
+  if (n != static_cast<ssize_t>(line.size())) system_error("append failed", path);
+}
+
+// ---- the runner ----
+//
+// Trials are coarse (seconds each) and independent, so a pool of std::jthread workers pulling
+// trial indices from an atomic counter is all the scheduling needed: no work stealing, no task
+// graph, no extra dependency (TBB or OpenMP would add one for nothing). The results cannot
+// depend on scheduling: a trial's seed comes from its name alone, it owns its engine, and it
+// writes only its own folder.
+
+StudyOutcome run_trials(const fs::path& dir, const Manifest& manifest, const RunOptions& options) {
+  using Clock = std::chrono::steady_clock;
+  const auto started = Clock::now();
+  std::vector<ModelConfig> configs;
+  for (const auto& c : manifest.conditions) configs.push_back(condition_config(manifest, c.name));
+  const auto condition_index = [&](const std::string& name) {
+    for (std::size_t i = 0; i < manifest.conditions.size(); ++i)
+      if (manifest.conditions[i].name == name) return i;
+    throw std::logic_error("unknown condition " + name);
+  };
+
+  StudyOutcome outcome;
+  std::vector<std::size_t> todo;
+  std::vector<std::optional<double>> best(manifest.conditions.size());
+  long long generations_total = 0;
+  for (std::size_t i = 0; i < manifest.trials.size(); ++i) {
+    if (!options.shard.contains(i)) continue;
+    ++outcome.trials_total;
+    const ManifestTrial& t = manifest.trials[i];
+    const std::size_t c = condition_index(t.condition);
+    if (trial_complete(dir, t.condition, t.run)) {
+      ++outcome.already_complete;
+      try {  // only for the progress display
+        const auto j = nlohmann::json::parse(
+            read_file(trial_directory(dir, t.condition, t.run) / "summary.json"));
+        const double f = j.at("fitness").get<double>();
+        if (!best[c] || f > *best[c]) best[c] = f;
+      } catch (const std::exception&) {
+      }
+      continue;
+    }
+    todo.push_back(i);
+    generations_total += configs[c].pso.generations + 1;
+  }
+
+  std::atomic<bool> stop{false};
+  std::atomic<std::size_t> next{0}, next_deferred{0};
+  std::atomic<long long> generations_done{0};
+  std::atomic<int> complete{outcome.already_complete};
+  std::atomic<int> workers_left{0};
+  std::mutex mutex;  // guards best, deferred, walls, error, completed_by_other
+  std::vector<std::size_t> deferred;
+  std::vector<std::pair<std::size_t, double>> walls;
+  std::exception_ptr error;
+
+  const auto run_one = [&](std::size_t index) {
+    const ManifestTrial& t = manifest.trials[index];
+    const std::size_t c = condition_index(t.condition);
+    if (trial_complete(dir, t.condition, t.run)) {  // finished by another process meanwhile
+      std::lock_guard guard(mutex);
+      ++outcome.completed_by_other;
+      ++complete;
+      return;
+    }
+    const fs::path trial = trial_directory(dir, t.condition, t.run);
+    // We hold the trial's lock, so anything here is debris of a killed run: start clean.
+    fs::remove_all(trial);
+    fs::create_directories(trial);
+    const auto t0 = Clock::now();
+    std::string csv = generations_csv_header();
+    const TrainingResult result = train(
+        configs[c], t.seed,
+        [&](const GenerationLog& log) {
+          csv += generations_csv_line(log);
+          ++generations_done;
+          std::lock_guard guard(mutex);
+          if (!best[c] || log.gbest_fitness > *best[c]) best[c] = log.gbest_fitness;
+        },
+        &stop);
+    write_trial_files(trial, configs[c], result, csv);
+    const double seconds = std::chrono::duration<double>(Clock::now() - t0).count();
+    ++complete;
+    std::lock_guard guard(mutex);
+    walls.emplace_back(index, seconds);
+  };
+
+  const int threads =
+      std::max(1, std::min<int>(options.threads, std::max<std::size_t>(todo.size(), 1)));
+  std::latch first_pass_done(threads);
+  const auto worker = [&] {
+    try {
+      // First pass: every trial nobody else holds.
+      for (std::size_t i; !stop && (i = next++) < todo.size();) {
+        std::optional<FileLock> lock =
+            FileLock::try_acquire(trial_lock_path(dir, manifest.trials[todo[i]]));
+        if (!lock) {
+          std::lock_guard guard(mutex);
+          deferred.push_back(todo[i]);
+          continue;
+        }
+        run_one(todo[i]);
+      }
+    } catch (const Cancelled&) {
+    } catch (...) {
+      std::lock_guard guard(mutex);
+      if (!error) error = std::current_exception();
+      stop = true;
+    }
+    first_pass_done.count_down();
+    first_pass_done.wait();
+    try {
+      // Second pass: trials another process held. Wait for their locks; once we have one the
+      // trial is either complete (the other process finished it) or its holder died: run it.
+      for (std::size_t i; !stop && (i = next_deferred++) < deferred.size();) {
+        const ManifestTrial& t = manifest.trials[deferred[i]];
+        std::optional<FileLock> lock;
+        while (!stop && !(lock = FileLock::try_acquire(trial_lock_path(dir, t))))
+          std::this_thread::sleep_for(std::chrono::milliseconds(100));
+        if (lock) run_one(deferred[i]);
+      }
+    } catch (const Cancelled&) {
+    } catch (...) {
+      std::lock_guard guard(mutex);
+      if (!error) error = std::current_exception();
+      stop = true;
+    }
+    --workers_left;
+  };
+
+  const auto snapshot = [&] {
+    StudyProgress p;
+    p.trials_total = outcome.trials_total;
+    p.trials_complete = complete;
+    p.generations_done = generations_done;
+    p.generations_total = generations_total;
+    p.elapsed_seconds = std::chrono::duration<double>(Clock::now() - started).count();
+    std::lock_guard guard(mutex);
+    for (std::size_t c = 0; c < best.size(); ++c)
+      p.best.emplace_back(manifest.conditions[c].name, best[c]);
+    return p;
+  };
+
+  if (!todo.empty()) {
+    workers_left = threads;
+    std::vector<std::jthread> pool;
+    for (int i = 0; i < threads; ++i) pool.emplace_back(worker);
+    auto next_report = Clock::now() + options.progress_interval;
+    while (workers_left > 0) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+      if (options.cancel && options.cancel->load()) stop = true;
+      if (options.on_progress && Clock::now() >= next_report) {
+        options.on_progress(snapshot());
+        next_report = Clock::now() + options.progress_interval;
+      }
+    }
+  }  // the jthreads join here
+  if (error) std::rethrow_exception(error);
+  if (options.on_progress) options.on_progress(snapshot());
+
+  outcome.cancelled = options.cancel && options.cancel->load();
+  std::sort(walls.begin(), walls.end());
+  for (const auto& [index, seconds] : walls)
+    outcome.trial_wall_seconds.emplace_back(trial_key(manifest.trials[index]), seconds);
+  for (std::size_t i = 0; i < manifest.trials.size(); ++i) {
+    const ManifestTrial& t = manifest.trials[i];
+    if (options.shard.contains(i) && !trial_complete(dir, t.condition, t.run))
+      outcome.missing.push_back(trial_key(t));
+  }
+  return outcome;
+}
+
+}  // namespace mightysim

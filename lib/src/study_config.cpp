@@ -1,0 +1,351 @@
+// The [study] options, condition lines, trial seeds and the manifest they resolve to.
+#include <fmt/core.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <fstream>
+#include <map>
+#include <set>
+
+#include "mightysim/error.hpp"
+#include "mightysim/parameters.hpp"
+#include "mightysim/rng.hpp"
+#include "mightysim/study.hpp"
+
+namespace mightysim {
+
+namespace {
+
+std::string trim(const std::string& text) {
+  const auto first = text.find_first_not_of(" \t\r\n");
+  if (first == std::string::npos) return "";
+  const auto last = text.find_last_not_of(" \t\r\n");
+  return text.substr(first, last - first + 1);
+}
+
+std::vector<std::string> split(const std::string& text, char separator) {
+  std::vector<std::string> out;
+  std::size_t start = 0;
+  while (true) {
+    const auto at = text.find(separator, start);
+    out.push_back(text.substr(start, at == std::string::npos ? std::string::npos : at - start));
+    if (at == std::string::npos) break;
+    start = at + 1;
+  }
+  return out;
+}
+
+// Names become directory names (trials/NAME, paper/NAME): keep them portable.
+void check_name(const std::string& what, const std::string& name, const std::string& source) {
+  const bool ok =
+      !name.empty() && name.size() <= 64 && name != "." && name != ".." &&
+      name.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_.-") ==
+          std::string::npos &&
+      name[0] != '-';
+  if (!ok)
+    throw InputError(fmt::format(
+        "{}: {} '{}': use 1 to 64 letters, digits, '_', '-' or '.' (not starting with '-')", source,
+        what, name));
+}
+
+// The 1-based lines of every `condition = ...` in the file's [study] section, in file order
+// (Program_options keeps that order, so the i-th value came from the i-th line).
+std::vector<int> condition_lines(const std::string& path) {
+  std::vector<int> lines;
+  std::ifstream in(path);
+  std::string line, section;
+  int number = 0;
+  while (std::getline(in, line)) {
+    ++number;
+    const std::string t = trim(line);
+    if (t.empty() || t[0] == '#' || t[0] == ';') continue;
+    if (t[0] == '[') {
+      section =
+          trim(t.substr(1, t.find(']') == std::string::npos ? std::string::npos : t.find(']') - 1));
+      continue;
+    }
+    const auto eq = t.find('=');
+    if (eq != std::string::npos && section == "study" && trim(t.substr(0, eq)) == "condition")
+      lines.push_back(number);
+  }
+  return lines;
+}
+
+}  // namespace
+
+const std::vector<StudyParameter>& study_parameters() {
+  static const std::vector<StudyParameter> table = {
+      {"study.condition", "ff: network.delay=0; td1: network.delay=1; td2: network.delay=2", "",
+       "NAME: section.key=value, ... (NAME: letters, digits, _ - .)",
+       "a named condition: overrides of the base config; repeatable; the command line's replace "
+       "the file's "
+       "(text: the three architectures ff, td1, td2)",
+       true},
+      {"study.name", "study", "", "1 to 64 letters, digits, _ - .",
+       "study name, recorded in the manifest"},
+      {"study.runs", "30", "", "[1, 100000]",
+       "seeded runs (trials) per condition, run indices from 0 (text: 30)"},
+      {"study.seed", "1", "", "[0, 2^64 - 1]",
+       "study seed; trial seed = mix of it, FNV-1a of the condition name and the run index"},
+  };
+  return table;
+}
+
+void add_study_options(po::options_description& description) {
+  for (const auto& p : study_parameters())
+    description.add_options()(p.key.c_str(), po::value<std::vector<std::string>>(), p.help.c_str());
+}
+
+std::string describe_study_parameters() {
+  std::string out;
+  for (const auto& p : study_parameters()) {
+    out += fmt::format("  --{:<24} default {}{}\n", p.key, p.default_value,
+                       p.repeatable ? " (repeatable)" : "");
+    out += fmt::format("  {:<26} {}; range {}{}\n", "", p.help, p.range,
+                       p.unit.empty() ? "" : "; unit: " + p.unit);
+  }
+  return out;
+}
+
+std::vector<ConditionSpec> default_conditions() {
+  return {{"ff", {{"network.delay", "0"}}, "default"},
+          {"td1", {{"network.delay", "1"}}, "default"},
+          {"td2", {{"network.delay", "2"}}, "default"}};
+}
+
+ConditionSpec parse_condition(const std::string& text, const std::string& source) {
+  const auto fail = [&](const std::string& reason) -> InputError {
+    return InputError(fmt::format("{}: study.condition = '{}': {}", source, trim(text), reason));
+  };
+  const auto colon = text.find(':');
+  if (colon == std::string::npos) throw fail("expected 'NAME: section.key=value, ...' (no ':')");
+  ConditionSpec spec;
+  spec.source = source;
+  spec.name = trim(text.substr(0, colon));
+  if (spec.name.empty()) throw fail("the condition has no name before ':'");
+  check_name("condition name", spec.name, fmt::format("{}: study.condition", source));
+  const std::string rest = trim(text.substr(colon + 1));
+  if (rest.empty()) return spec;  // a condition equal to the base config
+  for (const std::string& raw_item : split(rest, ',')) {
+    const std::string item = trim(raw_item);
+    const auto eq = item.find('=');
+    if (item.empty()) throw fail("an empty override (two commas, or a trailing comma)");
+    if (eq == std::string::npos)
+      throw fail(fmt::format("override '{}' is not section.key=value", item));
+    const std::string key = trim(item.substr(0, eq));
+    const std::string value = trim(item.substr(eq + 1));
+    const Parameter* p = find_parameter(key);
+    if (!p) {
+      const std::string hint = key.rfind("study.", 0) == 0
+                                   ? " (study.* keys cannot vary between conditions)"
+                                   : " (see mightysim study --help)";
+      throw fail(fmt::format("unknown key '{}'{}", key, hint));
+    }
+    if (value.empty()) throw fail(fmt::format("'{}' has no value", key));
+    if (p->repeatable) {
+      for (const auto& v : split(value, ';')) {
+        if (trim(v).empty()) throw fail(fmt::format("'{}' has an empty value between ';'", key));
+        spec.overrides.emplace_back(key, trim(v));
+      }
+    } else {
+      for (const auto& [k, v] : spec.overrides)
+        if (k == key) throw fail(fmt::format("'{}' is given twice", key));
+      spec.overrides.emplace_back(key, value);
+    }
+  }
+  return spec;
+}
+
+StudySettings build_study_settings(const po::variables_map& vm, const OptionSources& sources) {
+  StudySettings s;
+  const auto single = [&](const char* key) -> std::optional<std::string> {
+    if (!vm.count(key)) return std::nullopt;
+    const auto& values = vm[key].as<std::vector<std::string>>();
+    if (values.size() > 1)
+      throw InputError(fmt::format("{}: {}: given {} times (a duplicate key); give it once",
+                                   sources.where(key), key, values.size()));
+    return trim(values[0]);
+  };
+  try {
+    if (const auto v = single("study.name")) {
+      s.name = *v;
+      check_name("study.name", s.name, sources.where("study.name"));
+    }
+    if (const auto v = single("study.runs")) {
+      s.runs = parse_count("study.runs", *v);
+      if (s.runs < 1 || s.runs > 100000)
+        throw InputError(fmt::format("study.runs = {}: must be in [1, 100000]", s.runs));
+    }
+    if (const auto v = single("study.seed")) s.seed = parse_u64("study.seed", *v);
+  } catch (const InputError& e) {
+    const std::string message = e.what();
+    if (message.rfind("study.", 0) == 0) {
+      const std::string key = message.substr(0, message.find_first_of(" :"));
+      throw InputError(fmt::format("{}: {}", sources.where(key), message));
+    }
+    throw;
+  }
+  if (vm.count("study.condition")) {
+    const auto& values = vm["study.condition"].as<std::vector<std::string>>();
+    const bool from_file =
+        !sources.from_command_line.count("study.condition") && !sources.config_path.empty();
+    const std::vector<int> lines =
+        from_file ? condition_lines(sources.config_path) : std::vector<int>{};
+    for (std::size_t i = 0; i < values.size(); ++i) {
+      std::string where = from_file ? sources.config_path : "command line";
+      if (from_file && i < lines.size()) where += fmt::format(":{}", lines[i]);
+      s.conditions.push_back(parse_condition(values[i], where));
+    }
+  }
+  return s;
+}
+
+std::uint64_t trial_seed(std::uint64_t study_seed, std::string_view condition, int run) {
+  std::uint64_t h = splitmix64(study_seed);
+  h = splitmix64(h ^ fnv1a64(condition));
+  return splitmix64(h ^ static_cast<std::uint64_t>(run));
+}
+
+Manifest make_manifest(const StudySettings& settings, const ModelConfig& base,
+                       const std::string& program_version) {
+  Manifest m;
+  m.program_version = program_version;
+  m.study_name = settings.name;
+  m.runs = settings.runs;
+  m.seed = settings.seed;
+  if (settings.runs < 1 || settings.runs > 100000)
+    throw InputError(fmt::format("study.runs = {}: must be in [1, 100000]", settings.runs));
+  base.validate();
+  m.base_config = canonical_values(base);
+  const std::vector<ConditionSpec> conditions =
+      settings.conditions.empty() ? default_conditions() : settings.conditions;
+  std::map<std::string, std::string> seen;  // name -> source
+  for (const ConditionSpec& spec : conditions) {
+    if (const auto it = seen.find(spec.name); it != seen.end())
+      throw InputError(
+          fmt::format("{}: study.condition: duplicate condition name '{}' (first given at {})",
+                      spec.source, spec.name, it->second));
+    seen[spec.name] = spec.source;
+    // Group the overrides by key, keeping the order of first appearance.
+    std::vector<std::pair<std::string, std::vector<std::string>>> grouped;
+    for (const auto& [key, value] : spec.overrides) {
+      auto it = std::find_if(grouped.begin(), grouped.end(),
+                             [&](const auto& g) { return g.first == key; });
+      if (it == grouped.end()) {
+        grouped.push_back({key, {}});
+        it = grouped.end() - 1;
+      }
+      it->second.push_back(value);
+    }
+    ModelConfig config = base;
+    try {
+      for (const auto& [key, values] : grouped) {
+        const Parameter* p = find_parameter(key);
+        if (!p) throw InputError(fmt::format("unknown key '{}'", key));
+        if (!p->repeatable && values.size() > 1)
+          throw InputError(fmt::format("'{}' is given twice", key));
+        p->set(config, values);
+      }
+      config.validate();
+    } catch (const InputError& e) {
+      throw InputError(
+          fmt::format("{}: study.condition '{}': {}", spec.source, spec.name, e.what()));
+    }
+    ManifestCondition c;
+    c.name = spec.name;
+    c.config = canonical_values(config);
+    for (const auto& [key, values] : grouped) c.overrides[key] = c.config.at(key);
+    m.conditions.push_back(std::move(c));
+  }
+  for (const auto& c : m.conditions)
+    for (int k = 0; k < m.runs; ++k) m.trials.push_back({c.name, k, trial_seed(m.seed, c.name, k)});
+  m.config_hash = compute_config_hash(m);
+  return m;
+}
+
+std::string describe_manifest_difference(const Manifest& a, const Manifest& b) {
+  std::vector<std::string> diffs;
+  const auto note = [&](const std::string& what, const std::string& x, const std::string& y) {
+    if (x != y) diffs.push_back(fmt::format("{}: '{}' in the folder, '{}' now", what, x, y));
+  };
+  note("program version", a.program_version, b.program_version);
+  note("study.name", a.study_name, b.study_name);
+  note("study.runs", std::to_string(a.runs), std::to_string(b.runs));
+  note("study.seed", std::to_string(a.seed), std::to_string(b.seed));
+  std::set<std::string> keys;
+  for (const auto& [k, v] : a.base_config) keys.insert(k);
+  for (const auto& [k, v] : b.base_config) keys.insert(k);
+  for (const auto& k : keys) {
+    const auto x = a.base_config.count(k) ? a.base_config.at(k) : "(absent)";
+    const auto y = b.base_config.count(k) ? b.base_config.at(k) : "(absent)";
+    note(k, x, y);
+  }
+  const auto names = [](const Manifest& m) {
+    std::string out;
+    for (const auto& c : m.conditions) out += (out.empty() ? "" : ", ") + c.name;
+    return out;
+  };
+  note("conditions", names(a), names(b));
+  if (names(a) == names(b))
+    for (std::size_t i = 0; i < a.conditions.size(); ++i)
+      for (const auto& [k, v] : a.conditions[i].config) {
+        const auto& other = b.conditions[i].config;
+        note(fmt::format("condition {} {}", a.conditions[i].name, k), v,
+             other.count(k) ? other.at(k) : "(absent)");
+      }
+  std::string out;
+  for (std::size_t i = 0; i < diffs.size() && i < 6; ++i) out += (i ? "; " : "") + diffs[i];
+  if (diffs.size() > 6) out += fmt::format("; and {} more", diffs.size() - 6);
+  return out;
+}
+
+std::string ShardSpec::text() const {
+  return fmt::format("{}/{}", index, count);
+}
+
+ShardSpec parse_shard(const std::string& raw) {
+  const std::string text = trim(raw);
+  const auto slash = text.find('/');
+  if (slash == std::string::npos)
+    throw InputError(
+        fmt::format("--shard '{}': expected I/N, e.g. 2/8 (shard 2 of 8, counted from 1)", raw));
+  ShardSpec s;
+  try {
+    s.index = parse_count("--shard I", text.substr(0, slash));
+    s.count = parse_count("--shard N", text.substr(slash + 1));
+  } catch (const InputError& e) {
+    throw InputError(fmt::format("--shard '{}': {}", raw, e.what()));
+  }
+  if (s.count < 1 || s.index < 1 || s.index > s.count)
+    throw InputError(fmt::format("--shard '{}': needs 1 <= I <= N", raw));
+  return s;
+}
+
+std::optional<ShardSpec> shard_from_environment(
+    const std::function<const char*(const char*)>& getenv_fn) {
+  const char* id = getenv_fn("SLURM_ARRAY_TASK_ID");
+  if (!id || !*id) return std::nullopt;
+  const auto number = [&](const char* name) {
+    const char* v = getenv_fn(name);
+    if (!v || !*v)
+      throw InputError(
+          fmt::format("SLURM_ARRAY_TASK_ID is set but {} is not; give --shard I/N", name));
+    try {
+      return parse_count(name, v);
+    } catch (const InputError& e) {
+      throw InputError(fmt::format("{} (from the environment); give --shard I/N", e.what()));
+    }
+  };
+  const int task = number("SLURM_ARRAY_TASK_ID");
+  const int min = number("SLURM_ARRAY_TASK_MIN");
+  const int count = number("SLURM_ARRAY_TASK_COUNT");
+  ShardSpec s{task - min + 1, count};
+  if (s.count < 1 || s.index < 1 || s.index > s.count)
+    throw InputError(
+        fmt::format("SLURM_ARRAY_TASK_ID {} - SLURM_ARRAY_TASK_MIN {} + 1 = {} is not in [1, "
+                    "SLURM_ARRAY_TASK_COUNT {}] (an array with gaps or a step?); give --shard I/N",
+                    task, min, s.index, count));
+  return s;
+}
+
+}  // namespace mightysim
