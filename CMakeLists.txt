@@ -12,6 +12,7 @@ endif()
 option(MIGHTYSIM_NATIVE "Compile for the host CPU (-march=native): wider SIMD for the lockstep kernel" ON)
 option(MIGHTYSIM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(MIGHTYSIM_BENCHMARKS "Build the Google Benchmark executable" ON)
+option(MIGHTYSIM_TESTS "Build the test suite" ON)
 option(MIGHTYSIM_FUZZERS "Build libFuzzer targets (needs clang)" OFF)
 
 # Deterministic floating point: never let the compiler fuse a*b+c into an FMA behind our back,
@@ -36,8 +37,10 @@ add_subdirectory(lib)
 add_subdirectory(reports)
 add_subdirectory(apps)
 
-enable_testing()
-add_subdirectory(tests)
+if(MIGHTYSIM_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
 
 if(MIGHTYSIM_BENCHMARKS)
   find_package(benchmark REQUIRED)

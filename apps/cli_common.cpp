@@ -6,21 +6,24 @@
 
 namespace mightysim::cli {
 
-ModelConfig parse_model_command(const Args& args, po::options_description& own, const std::vector<Alias>& aliases,
-                                po::variables_map& vm, OptionSources& sources) {
+ModelConfig parse_model_command(const Args& args, po::options_description& own,
+                                const std::vector<Alias>& aliases, po::variables_map& vm,
+                                OptionSources& sources) {
   po::options_description model("model options");
   add_parameter_options(model, model_parameters());
   po::options_description all;
   all.add(own).add(model);
   po::options_description alias_options;
-  for (const auto& a : aliases) alias_options.add_options()(a.name, po::value<std::string>(), a.help);
+  for (const auto& a : aliases)
+    alias_options.add_options()(a.name, po::value<std::string>(), a.help);
   all.add(alias_options);
   parse_command_line(args, all, vm, sources);
   for (const auto& a : aliases) {
     if (!vm.count(a.name)) continue;
     if (vm.count(a.key))
       throw InputError(fmt::format("--{} and --{} both given; give one", a.name, a.key));
-    vm.insert({a.key, po::variable_value(std::vector<std::string>{vm[a.name].as<std::string>()}, false)});
+    vm.insert(
+        {a.key, po::variable_value(std::vector<std::string>{vm[a.name].as<std::string>()}, false)});
     sources.from_command_line.insert(a.key);
   }
   if (vm.count("config")) parse_config_file(vm["config"].as<std::string>(), model, vm, sources);
@@ -36,7 +39,8 @@ std::string model_command_help(const std::string& usage, const po::options_descr
     for (const auto& a : aliases) out << fmt::format("  --{:<24} = --{}\n", a.name, a.key);
     out << "\n";
   }
-  out << "model options (also [section] key = value in a --config INI file; the command line wins):\n"
+  out << "model options (also [section] key = value in a --config INI file; the command line "
+         "wins):\n"
       << describe_parameters(model_parameters(), ModelConfig{});
   return out.str();
 }
@@ -46,7 +50,9 @@ void prepare_output_directory(const std::filesystem::path& dir) {
   if (std::filesystem::exists(dir, ec) && !std::filesystem::is_directory(dir, ec))
     throw InputError(fmt::format("{}: exists and is not a directory", dir.string()));
   std::filesystem::create_directories(dir, ec);
-  if (ec) throw InputError(fmt::format("{}: cannot create the output directory: {}", dir.string(), ec.message()));
+  if (ec)
+    throw InputError(
+        fmt::format("{}: cannot create the output directory: {}", dir.string(), ec.message()));
 }
 
 }  // namespace mightysim::cli

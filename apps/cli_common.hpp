@@ -21,8 +21,9 @@ struct Alias {
 
 // Parses `args` against the command's own options plus every model option and the aliases,
 // reads --config FILE when given, and returns the validated model. `vm` keeps the rest.
-ModelConfig parse_model_command(const Args& args, po::options_description& own, const std::vector<Alias>& aliases,
-                                po::variables_map& vm, OptionSources& sources);
+ModelConfig parse_model_command(const Args& args, po::options_description& own,
+                                const std::vector<Alias>& aliases, po::variables_map& vm,
+                                OptionSources& sources);
 
 // Help text: the command's own options, then every model option with default, range and unit.
 std::string model_command_help(const std::string& usage, const po::options_description& own,

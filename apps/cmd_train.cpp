@@ -12,10 +12,12 @@ namespace mightysim::cli {
 
 int run_train(const Args& args) {
   po::options_description own("train options");
-  own.add_options()("help,h", "show this help")("config", po::value<std::string>(), "INI file of model options")(
+  own.add_options()("help,h", "show this help")("config", po::value<std::string>(),
+                                                "INI file of model options")(
       "out", po::value<std::string>(), "output directory (created; files in it are replaced)")(
       "seed", po::value<std::string>()->default_value("1"), "training seed (unsigned 64-bit)")(
-      "run", po::value<int>()->default_value(0), "run index k for the paper's file names run{k}d{D}.txt");
+      "run", po::value<int>()->default_value(0),
+      "run index k for the paper's file names run{k}d{D}.txt");
   const std::vector<Alias> aliases = {{"delay", "network.delay", "output delay lines"},
                                       {"generations", "pso.generations", "PSO generations"},
                                       {"particles", "pso.particles", "swarm size"}};
@@ -23,9 +25,10 @@ int run_train(const Args& args) {
   OptionSources sources;
   if (std::find(args.begin(), args.end(), "--help") != args.end() ||
       std::find(args.begin(), args.end(), "-h") != args.end()) {
-    fmt::print("{}", model_command_help("usage: mightysim train --out DIR [--config FILE] [--seed S] [--delay D] "
-                                        "[--generations G] [--particles P] [--section.key VALUE ...]",
-                                        own, aliases));
+    fmt::print("{}", model_command_help(
+                         "usage: mightysim train --out DIR [--config FILE] [--seed S] [--delay D] "
+                         "[--generations G] [--particles P] [--section.key VALUE ...]",
+                         own, aliases));
     return 0;
   }
   const ModelConfig config = parse_model_command(args, own, aliases, vm, sources);
@@ -45,10 +48,14 @@ int run_train(const Args& args) {
   write_trial_files(out, config, result, csv);
   const int delay = config.network.delay;
   write_file_atomically(out / fmt::format("run{}d{}.txt", run_index, delay), paper_fitness);
-  write_file_atomically(out / fmt::format("r{}besthist{}.txt", run_index, delay), format_paper_path(result.best_path));
+  write_file_atomically(out / fmt::format("r{}besthist{}.txt", run_index, delay),
+                        format_paper_path(result.best_path));
   const EpisodeResult& r = result.best_result;
-  fmt::print("best fitness {} (coverage {} = {} cells + {} bonus, charge {}) after {} generations; wrote {}\n",
-             r.fitness, r.coverage, r.cells, r.coverage_bonus, r.charge, config.pso.generations, out.string());
+  fmt::print(
+      "best fitness {} (coverage {} = {} cells + {} bonus, charge {}) after {} generations; wrote "
+      "{}\n",
+      r.fitness, r.coverage, r.cells, r.coverage_bonus, r.charge, config.pso.generations,
+      out.string());
   return 0;
 }
 

@@ -20,7 +20,8 @@ struct Command {
 constexpr Command kCommands[] = {
     {"train", mightysim::cli::run_train, "run one PSO training of a controller"},
     {"evaluate", mightysim::cli::run_evaluate, "evaluate a saved controller (weights file)"},
-    {"study", mightysim::cli::run_study, "run an architecture-comparison study of many seeded trials"},
+    {"study", mightysim::cli::run_study,
+     "run an architecture-comparison study of many seeded trials"},
     {"merge", mightysim::cli::run_merge, "join results folders of separate shards"},
     {"report", mightysim::cli::run_report, "write the Markdown/CSV/SVG report of a results folder"},
     {"stats", mightysim::cli::run_stats, "statistics on data files (describe, compare, ...)"},

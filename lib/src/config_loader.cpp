@@ -10,7 +10,8 @@
 
 namespace mightysim {
 
-void add_parameter_options(po::options_description& description, const std::vector<Parameter>& table) {
+void add_parameter_options(po::options_description& description,
+                           const std::vector<Parameter>& table) {
   for (const auto& p : table)
     description.add_options()(p.key.c_str(), po::value<std::vector<std::string>>(), p.help.c_str());
 }
@@ -21,8 +22,9 @@ std::string OptionSources::where(const std::string& key) const {
   return line > 0 ? fmt::format("{}:{}", config_path, line) : config_path;
 }
 
-void parse_command_line(const std::vector<std::string>& args, const po::options_description& description,
-                        po::variables_map& vm, OptionSources& sources) {
+void parse_command_line(const std::vector<std::string>& args,
+                        const po::options_description& description, po::variables_map& vm,
+                        OptionSources& sources) {
   const po::parsed_options parsed = po::command_line_parser(args).options(description).run();
   for (const auto& option : parsed.options) sources.from_command_line.insert(option.string_key);
   po::store(parsed, vm);
@@ -41,7 +43,8 @@ int find_key_line(const std::string& path, const std::string& key) {
     if (first == std::string::npos) continue;
     if (line[first] == '[') {
       const auto close = line.find(']', first);
-      current = line.substr(first + 1, close == std::string::npos ? std::string::npos : close - first - 1);
+      current = line.substr(first + 1,
+                            close == std::string::npos ? std::string::npos : close - first - 1);
       continue;
     }
     const auto eq = line.find('=');
@@ -53,8 +56,8 @@ int find_key_line(const std::string& path, const std::string& key) {
   return 0;
 }
 
-void parse_config_file(const std::string& path, const po::options_description& file_options, po::variables_map& vm,
-                       OptionSources& sources) {
+void parse_config_file(const std::string& path, const po::options_description& file_options,
+                       po::variables_map& vm, OptionSources& sources) {
   sources.config_path = path;
   const std::string text = read_file(path);
   if (text.find_first_not_of(" \t\r\n") == std::string::npos)
@@ -70,7 +73,8 @@ void parse_config_file(const std::string& path, const po::options_description& f
     if (const auto* unknown = dynamic_cast<const po::unknown_option*>(&e)) {
       const std::string key = unknown->get_option_name();
       const int line = find_key_line(path, key);
-      throw InputError(fmt::format("{}{}: unknown key '{}'", path, line > 0 ? fmt::format(":{}", line) : "", key));
+      throw InputError(fmt::format("{}{}: unknown key '{}'", path,
+                                   line > 0 ? fmt::format(":{}", line) : "", key));
     }
     throw InputError(fmt::format("{}: {}", path, message));
   }
@@ -83,7 +87,8 @@ ModelConfig build_model_config(const po::variables_map& vm, const OptionSources&
     const auto& values = vm[p.key].as<std::vector<std::string>>();
     try {
       if (!p.repeatable && values.size() > 1)
-        throw InputError(fmt::format("{}: given {} times (a duplicate key); give it once", p.key, values.size()));
+        throw InputError(fmt::format("{}: given {} times (a duplicate key); give it once", p.key,
+                                     values.size()));
       p.set(config, values);
     } catch (const InputError& e) {
       throw InputError(fmt::format("{}: {}", sources.where(p.key), e.what()));
@@ -96,7 +101,11 @@ ModelConfig build_model_config(const po::variables_map& vm, const OptionSources&
     const std::string message = e.what();
     const std::string key = message.substr(0, message.find_first_of(" :"));
     const std::string base_key = key.substr(0, key.find('#'));
-    throw InputError(fmt::format("{}: {}", find_parameter(base_key) ? sources.where(base_key) : sources.config_path.empty() ? "command line" : sources.config_path, message));
+    throw InputError(fmt::format("{}: {}",
+                                 find_parameter(base_key)      ? sources.where(base_key)
+                                 : sources.config_path.empty() ? "command line"
+                                                               : sources.config_path,
+                                 message));
   }
   return config;
 }
@@ -106,8 +115,10 @@ std::string describe_parameters(const std::vector<Parameter>& table, const Model
   for (const auto& p : table) {
     std::string value;
     for (const auto& v : p.get(defaults)) value += (value.empty() ? "" : "; ") + v;
-    out += fmt::format("  --{:<24} default {}{}\n", p.key, value, p.repeatable ? " (repeatable)" : "");
-    out += fmt::format("  {:<26} {}; range {}{}\n", "", p.help, p.range, p.unit.empty() ? "" : "; unit: " + p.unit);
+    out +=
+        fmt::format("  --{:<24} default {}{}\n", p.key, value, p.repeatable ? " (repeatable)" : "");
+    out += fmt::format("  {:<26} {}; range {}{}\n", "", p.help, p.range,
+                       p.unit.empty() ? "" : "; unit: " + p.unit);
   }
   return out;
 }

@@ -10,6 +10,8 @@
 #include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <numbers>
 #include <stdexcept>
 
@@ -32,39 +34,94 @@ inline void sincos_vector(const Lane& x, Lane& sin_out, Lane& cos_out) {
   const Lane q = (x * kTwoOverPi + 0.5).floor();
   const Lane r = (x - q * kPiOver2Hi) - q * kPiOver2Lo;
   const Lane z = r * r;
-  const Lane sin_r =
-      r + r * z *
-              (((((1.58962301576546568060e-10 * z - 2.50507477628578072866e-8) * z +
-                  2.75573136213857245213e-6) *
-                     z -
-                 1.98412698295895385996e-4) *
-                    z +
-                8.33333333332211858878e-3) *
-                   z -
-               1.66666666666666307295e-1);
-  const Lane cos_r =
-      1.0 - 0.5 * z +
-      z * z *
-          (((((-1.13585365213876817300e-11 * z + 2.08757008419747316778e-9) * z -
-              2.75573141792967388112e-7) *
-                 z +
-             2.48015872888517045348e-5) *
-                z -
-            1.38888888888730564116e-3) *
-               z +
-           4.16666666666665929218e-2);
+  const Lane sin_r = r + r * z *
+                             (((((1.58962301576546568060e-10 * z - 2.50507477628578072866e-8) * z +
+                                 2.75573136213857245213e-6) *
+                                    z -
+                                1.98412698295895385996e-4) *
+                                   z +
+                               8.33333333332211858878e-3) *
+                                  z -
+                              1.66666666666666307295e-1);
+  const Lane cos_r = 1.0 - 0.5 * z +
+                     z * z *
+                         (((((-1.13585365213876817300e-11 * z + 2.08757008419747316778e-9) * z -
+                             2.75573141792967388112e-7) *
+                                z +
+                            2.48015872888517045348e-5) *
+                               z -
+                           1.38888888888730564116e-3) *
+                              z +
+                          4.16666666666665929218e-2);
   const Lane quadrant = q - 4.0 * (q * 0.25).floor();  // q mod 4, in {0, 1, 2, 3}
-  const auto swap = (quadrant == 1.0) || (quadrant == 3.0);
-  const Lane s = swap.select(cos_r, sin_r);
-  const Lane c = swap.select(sin_r, cos_r);
-  sin_out = (quadrant >= 2.0).select(-s, s);
-  cos_out = ((quadrant == 1.0) || (quadrant == 2.0)).select(-c, c);
+  // Plain lane loops: GCC turns these ternaries into masked SIMD, Eigen's select would not.
+  for (int k = 0; k < kLanes; ++k) {
+    const double qk = quadrant[k];
+    const bool swap = qk == 1.0 || qk == 3.0;
+    const double sk = swap ? cos_r[k] : sin_r[k];
+    const double ck = swap ? sin_r[k] : cos_r[k];
+    sin_out[k] = qk >= 2.0 ? -sk : sk;
+    cos_out[k] = (qk == 1.0 || qk == 2.0) ? -ck : ck;
+  }
 }
 
+// a * b + c, fused where the target has FMA (one rounding; std::fma is exactly specified, so
+// the result is the same on any machine that has it) and plain otherwise.
+inline double mul_add(double a, double b, double c) {
+#ifdef __FMA__
+  return std::fma(a, b, c);
+#else
+  return a * b + c;
+#endif
+}
+
+// The logistic function 1 / (1 + exp(-x)) of 8 lanes without libm: exp(t) = 2^n exp(r) with
+// n = round(t / ln 2) and |r| <= ln(2)/2, where exp(r) is its Taylor polynomial of degree 13
+// (truncation error below 1e-17 relative). t is clamped to [-700, 700] so that 2^n stays a
+// normal double; beyond that the logistic is 0 or 1 to within 1e-304 anyway. Eigen 3.4's own
+// vector exp spends a division per call, which made it the kernel's bottleneck.
 inline Lane sigmoid(const Lane& x, MathMode math) {
-  if (math == MathMode::vector) return (1.0 + (-x).exp()).inverse();
   Lane out;
-  for (int k = 0; k < kLanes; ++k) out[k] = 1.0 / (1.0 + std::exp(-x[k]));
+  if (math == MathMode::libm) {
+    for (int k = 0; k < kLanes; ++k) out[k] = 1.0 / (1.0 + std::exp(-x[k]));
+    return out;
+  }
+  constexpr double kLog2e = 1.4426950408889634074;
+  constexpr double kLn2Hi = 6.93147180369123816490e-01;  // ln 2, upper bits (exact times n)
+  constexpr double kLn2Lo = 1.90821492927058770002e-10;  // ln 2 - kLn2Hi
+  // Adding 1.5 * 2^52 rounds to the nearest integer and leaves n in the low mantissa bits;
+  // this vectorises where std::floor and std::bit_cast do not (GCC 12).
+  constexpr double kRoundMagic = 6755399441055744.0;
+  const double* in = x.data();
+  double* result = out.data();
+  for (int k = 0; k < kLanes; ++k) {
+    const double neg = -in[k];
+    const double t = neg < -700.0 ? -700.0 : (neg > 700.0 ? 700.0 : neg);
+    const double shifted = mul_add(t, kLog2e, kRoundMagic);
+    const double n = shifted - kRoundMagic;
+    const double r = mul_add(-n, kLn2Lo, mul_add(-n, kLn2Hi, t));
+    double p = 1.0 / 6227020800.0;  // 1/13!
+    p = mul_add(p, r, 1.0 / 479001600.0);
+    p = mul_add(p, r, 1.0 / 39916800.0);
+    p = mul_add(p, r, 1.0 / 3628800.0);
+    p = mul_add(p, r, 1.0 / 362880.0);
+    p = mul_add(p, r, 1.0 / 40320.0);
+    p = mul_add(p, r, 1.0 / 5040.0);
+    p = mul_add(p, r, 1.0 / 720.0);
+    p = mul_add(p, r, 1.0 / 120.0);
+    p = mul_add(p, r, 1.0 / 24.0);
+    p = mul_add(p, r, 1.0 / 6.0);
+    p = mul_add(p, r, 0.5);
+    p = mul_add(p, r, 1.0);
+    p = mul_add(p, r, 1.0);
+    // 2^n: the exponent field (n + 1023) << 52, taken from the low bits of `shifted`.
+    std::uint64_t bits;
+    std::memcpy(&bits, &shifted, sizeof bits);
+    bits = (bits + 1023) << 52;
+    double scale;
+    std::memcpy(&scale, &bits, sizeof scale);
+    result[k] = 1.0 / (1.0 + p * scale);
+  }
   return out;
 }
 
@@ -81,9 +138,9 @@ struct KernelState {
 
   // Lane storage; slot s lives in block s / kLanes, lane s % kLanes.
   int blocks = 0;
-  std::vector<Lane> in;      // [block][input]
-  std::vector<Lane> w_ih;    // [block][input][hidden]
-  std::vector<Lane> w_ho;    // [block][hidden][output]
+  std::vector<Lane> in;                           // [block][input]
+  std::vector<Lane> w_ih;                         // [block][input][hidden]
+  std::vector<Lane> w_ho;                         // [block][hidden][output]
   std::vector<Lane> x, y, heading, cos_h, sin_h;  // [block]
   std::vector<Lane> hidden_act;                   // scratch, [hidden]
 
@@ -94,7 +151,8 @@ struct KernelState {
   std::vector<EpisodeResult> result;
   std::vector<std::uint64_t> visited;  // [slot][word] coverage bitmap
 
-  explicit KernelState(const ModelConfig& model) : config(model), shape(NetworkShape::from(model.network)) {
+  explicit KernelState(const ModelConfig& model)
+      : config(model), shape(NetworkShape::from(model.network)) {
     inputs = shape.inputs();
     hidden = shape.hidden;
     columns = model.world.columns();
@@ -126,7 +184,8 @@ struct KernelState {
     const int n_ih = inputs * hidden;
     for (int j = 0; j < n_ih; ++j) w_ih[static_cast<std::size_t>(b) * n_ih + j][k] = weights[j];
     const int n_ho = hidden * NetworkShape::kOutputs;
-    for (int j = 0; j < n_ho; ++j) w_ho[static_cast<std::size_t>(b) * n_ho + j][k] = weights[n_ih + j];
+    for (int j = 0; j < n_ho; ++j)
+      w_ho[static_cast<std::size_t>(b) * n_ho + j][k] = weights[n_ih + j];
     Lane* lane_in = &in[static_cast<std::size_t>(b) * inputs];
     for (int i = 0; i < inputs; ++i) lane_in[i][k] = 0;  // delay lines start at 0
     lane_in[kBattery][k] = 1;                            // text: battery "high" in coverage
@@ -139,40 +198,60 @@ struct KernelState {
     phase[slot] = Phase::coverage;
     step[slot] = 0;
     result[slot] = EpisodeResult{};
-    std::fill_n(visited.begin() + static_cast<std::ptrdiff_t>(slot) * words_per_lane, words_per_lane, 0);
+    std::fill_n(visited.begin() + static_cast<std::ptrdiff_t>(slot) * words_per_lane,
+                words_per_lane, 0);
   }
 
-  // Heading vector, whiskers and IR of a block at its current pose.
-  void sense(int b) {
-    Lane& c = cos_h[b];
-    Lane& s = sin_h[b];
+  // cos and sin of the block's headings.
+  void heading_vector(int b) {
     if (config.numerics.math == MathMode::vector) {
-      sincos_vector(heading[b], s, c);
-    } else {
-      for (int k = 0; k < kLanes; ++k) {
-        c[k] = std::cos(heading[b][k]);
-        s[k] = std::sin(heading[b][k]);
-      }
+      sincos_vector(heading[b], sin_h[b], cos_h[b]);
+      return;
     }
+    for (int k = 0; k < kLanes; ++k) {
+      cos_h[b][k] = std::cos(heading[b][k]);
+      sin_h[b][k] = std::sin(heading[b][k]);
+    }
+  }
+
+  // Whiskers and IR of a block at its current pose (heading vector already computed).
+  void sense(int b) {
+    const double* c = cos_h[b].data();
+    const double* s = sin_h[b].data();
+    const double* px = x[b].data();
+    const double* py = y[b].data();
     const double length = config.robot.whisker_length;
-    // The robot's own left is counter-clockwise: heading + angle.
-    const Lane left_dx = c * cos_whisker - s * sin_whisker;
-    const Lane left_dy = s * cos_whisker + c * sin_whisker;
-    const Lane right_dx = c * cos_whisker + s * sin_whisker;
-    const Lane right_dy = s * cos_whisker - c * sin_whisker;
     Lane* lane_in = &in[static_cast<std::size_t>(b) * inputs];
-    lane_in[kLeftWhisker] = touching(x[b] + length * left_dx, y[b] + length * left_dy);
-    lane_in[kRightWhisker] = touching(x[b] + length * right_dx, y[b] + length * right_dy);
-    const Rect& ch = config.world.charger;
-    lane_in[kIr] = (x[b] >= ch.x0 && x[b] <= ch.x1 && y[b] >= ch.y0 && y[b] <= ch.y1).select(Lane::Constant(1), Lane::Constant(-1));
+    double left_x[kLanes], left_y[kLanes], right_x[kLanes], right_y[kLanes];
+    // The robot's own left is counter-clockwise: heading + angle, one rotation of the heading.
+    for (int k = 0; k < kLanes; ++k) {
+      left_x[k] = px[k] + length * (c[k] * cos_whisker - s[k] * sin_whisker);
+      left_y[k] = py[k] + length * (s[k] * cos_whisker + c[k] * sin_whisker);
+      right_x[k] = px[k] + length * (c[k] * cos_whisker + s[k] * sin_whisker);
+      right_y[k] = py[k] + length * (s[k] * cos_whisker - c[k] * sin_whisker);
+    }
+    touching(left_x, left_y, lane_in[kLeftWhisker].data());
+    touching(right_x, right_y, lane_in[kRightWhisker].data());
+    const double cx0 = config.world.charger.x0, cx1 = config.world.charger.x1;
+    const double cy0 = config.world.charger.y0, cy1 = config.world.charger.y1;
+    double* ir = lane_in[kIr].data();
+    for (int k = 0; k < kLanes; ++k)
+      ir[k] = (px[k] >= cx0 && px[k] <= cx1 && py[k] >= cy0 && py[k] <= cy1) ? 1.0 : -1.0;
   }
 
   // +1 where a whisker point is outside the world (strictly) or inside an obstacle (closed).
-  Lane touching(const Lane& px, const Lane& py) const {
-    const WorldConfig& w = config.world;
-    auto hit = (px < 0.0 || px > w.width || py < 0.0 || py > w.height).eval();
-    for (const Rect& o : w.obstacles) hit = (hit || (px >= o.x0 && px <= o.x1 && py >= o.y0 && py <= o.y1)).eval();
-    return hit.select(Lane::Constant(1), Lane::Constant(-1));
+  void touching(const double* px, const double* py, double* out) const {
+    // Locals, so the compiler knows no store in the loops changes them and vectorises.
+    const double width = config.world.width, height = config.world.height;
+    double hit[kLanes];
+    for (int k = 0; k < kLanes; ++k)
+      hit[k] = (px[k] < 0.0 || px[k] > width || py[k] < 0.0 || py[k] > height) ? 1.0 : -1.0;
+    for (const Rect& o : config.world.obstacles) {
+      const double x0 = o.x0, x1 = o.x1, y0 = o.y0, y1 = o.y1;
+      for (int k = 0; k < kLanes; ++k)
+        hit[k] = (px[k] >= x0 && px[k] <= x1 && py[k] >= y0 && py[k] <= y1) ? 1.0 : hit[k];
+    }
+    for (int k = 0; k < kLanes; ++k) out[k] = hit[k];
   }
 
   // Network forward, delay lines, kinematics and sensors for one block.
@@ -209,34 +288,50 @@ struct KernelState {
     const Lane right = 2.0 * out1 - 1.0;
     Lane h = heading[b] + (right - left) / config.robot.wheelbase;
     h = h - kTwoPi * (h * (1.0 / kTwoPi)).floor();
-    h = (h >= kTwoPi).select(h - kTwoPi, h);
-    heading[b] = h;
-    const Lane forward = (left > 0.0 && right > 0.0).select(left.min(right), Lane::Zero());
-    const Lane dist = (left < 0.0 && right < 0.0).select(left.max(right), forward);
-    Lane c, s;
-    if (math == MathMode::vector) {
-      sincos_vector(h, s, c);
-    } else {
-      for (int k = 0; k < kLanes; ++k) {
-        c[k] = std::cos(h[k]);
-        s[k] = std::sin(h[k]);
-      }
+    double dist[kLanes];
+    for (int k = 0; k < kLanes; ++k) {
+      if (h[k] >= kTwoPi) h[k] -= kTwoPi;
+      const double l = left[k], r = right[k];
+      dist[k] = (l > 0.0 && r > 0.0)   ? (l < r ? l : r)
+                : (l < 0.0 && r < 0.0) ? (l > r ? l : r)
+                                       : 0.0;
     }
+    heading[b] = h;
+    heading_vector(b);
+    const double* c = cos_h[b].data();
+    const double* s = sin_h[b].data();
+    double* px = x[b].data();
+    double* py = y[b].data();
     const WorldConfig& w = config.world;
-    Lane nx = (x[b] + dist * c).max(0.0).min(w.width);
-    Lane ny = (y[b] + dist * s).max(0.0).min(w.height);
+    const double width = w.width, height = w.height;
+    double nx[kLanes], ny[kLanes];
+    for (int k = 0; k < kLanes; ++k) {
+      const double tx = px[k] + dist[k] * c[k], ty = py[k] + dist[k] * s[k];
+      nx[k] = tx < 0.0 ? 0.0 : (tx > width ? width : tx);
+      ny[k] = ty < 0.0 ? 0.0 : (ty > height ? height : ty);
+    }
     // An obstacle clamps each coordinate to the side the current position lies on (listing).
     for (const Rect& o : w.obstacles) {
-      const auto inside = (nx >= o.x0 && nx <= o.x1 && ny >= o.y0 && ny <= o.y1).eval();
-      nx = (inside && x[b] <= o.x0).select(Lane::Constant(o.x0), nx);
-      nx = (inside && x[b] >= o.x1).select(Lane::Constant(o.x1), nx);
-      ny = (inside && y[b] <= o.y0).select(Lane::Constant(o.y0), ny);
-      ny = (inside && y[b] >= o.y1).select(Lane::Constant(o.y1), ny);
+      const double x0 = o.x0, x1 = o.x1, y0 = o.y0, y1 = o.y1;
+      for (int k = 0; k < kLanes; ++k) {
+        const bool inside = nx[k] >= x0 && nx[k] <= x1 && ny[k] >= y0 && ny[k] <= y1;
+        double cx = nx[k], cy = ny[k];
+        cx = px[k] <= x0 ? x0 : cx;
+        cx = px[k] >= x1 ? x1 : cx;
+        cy = py[k] <= y0 ? y0 : cy;
+        cy = py[k] >= y1 ? y1 : cy;
+        nx[k] = inside ? cx : nx[k];
+        ny[k] = inside ? cy : ny[k];
+      }
     }
-    lane_in[kDx] = nx - x[b];
-    lane_in[kDy] = ny - y[b];
-    x[b] = nx;
-    y[b] = ny;
+    double* dx = lane_in[kDx].data();
+    double* dy = lane_in[kDy].data();
+    for (int k = 0; k < kLanes; ++k) {
+      dx[k] = nx[k] - px[k];
+      dy[k] = ny[k] - py[k];
+      px[k] = nx[k];
+      py[k] = ny[k];
+    }
     sense(b);
   }
 
@@ -306,7 +401,8 @@ struct KernelState {
     const int bf = from / kLanes, kf = from % kLanes, bt = to / kLanes, kt = to % kLanes;
     const auto copy_lanes = [&](std::vector<Lane>& v, int per_block) {
       for (int j = 0; j < per_block; ++j)
-        v[static_cast<std::size_t>(bt) * per_block + j][kt] = v[static_cast<std::size_t>(bf) * per_block + j][kf];
+        v[static_cast<std::size_t>(bt) * per_block + j][kt] =
+            v[static_cast<std::size_t>(bf) * per_block + j][kf];
     };
     copy_lanes(in, inputs);
     copy_lanes(w_ih, inputs * hidden);
@@ -316,18 +412,23 @@ struct KernelState {
     phase[to] = phase[from];
     step[to] = step[from];
     result[to] = result[from];
-    std::copy_n(visited.begin() + static_cast<std::ptrdiff_t>(from) * words_per_lane, words_per_lane,
-                visited.begin() + static_cast<std::ptrdiff_t>(to) * words_per_lane);
+    std::copy_n(visited.begin() + static_cast<std::ptrdiff_t>(from) * words_per_lane,
+                words_per_lane, visited.begin() + static_cast<std::ptrdiff_t>(to) * words_per_lane);
   }
 
   template <bool kRecord>
-  void run(std::span<const double> positions, std::span<EpisodeResult> results, std::vector<PathPoint>* path) {
+  void run(std::span<const double> positions, std::span<EpisodeResult> results,
+           std::vector<PathPoint>* path) {
     const int count = static_cast<int>(results.size());
     const std::size_t dim = static_cast<std::size_t>(shape.weight_count());
-    if (positions.size() != count * dim) throw std::invalid_argument("Evaluator: positions size does not match");
+    if (positions.size() != count * dim)
+      throw std::invalid_argument("Evaluator: positions size does not match");
     reserve(count);
     for (int p = 0; p < count; ++p) load(p, p, positions.subspan(p * dim, dim));
-    for (int b = 0; b < blocks; ++b) sense(b);  // sensors at the start pose, before the first step
+    for (int b = 0; b < blocks; ++b) {  // sensors at the start pose, before the first step
+      heading_vector(b);
+      sense(b);
+    }
     int active = count;
     if (config.fitness.coverage_steps <= 0) active = 0;
     while (active > 0) {
@@ -351,7 +452,8 @@ struct KernelState {
 }  // namespace detail
 
 Evaluator::Evaluator(const ModelConfig& config)
-    : shape_(NetworkShape::from(config.network)), state_(std::make_unique<detail::KernelState>(config)) {}
+    : shape_(NetworkShape::from(config.network)),
+      state_(std::make_unique<detail::KernelState>(config)) {}
 Evaluator::~Evaluator() = default;
 Evaluator::Evaluator(Evaluator&&) noexcept = default;
 Evaluator& Evaluator::operator=(Evaluator&&) noexcept = default;
@@ -360,7 +462,8 @@ void Evaluator::evaluate(std::span<const double> positions, std::span<EpisodeRes
   state_->run<false>(positions, results, nullptr);
 }
 
-EpisodeResult Evaluator::evaluate_one(std::span<const double> weights, std::vector<PathPoint>* path) {
+EpisodeResult Evaluator::evaluate_one(std::span<const double> weights,
+                                      std::vector<PathPoint>* path) {
   EpisodeResult result;
   if (path)
     state_->run<true>(weights, std::span(&result, 1), path);

@@ -28,7 +28,8 @@ std::string format_weights(const Weights& weights) {
   for (int i = 0; i < s.inputs(); ++i) row(static_cast<std::size_t>(i) * s.hidden, s.hidden);
   const std::size_t hidden_start = static_cast<std::size_t>(s.inputs()) * s.hidden;
   for (int h = 0; h < s.hidden; ++h)
-    row(hidden_start + static_cast<std::size_t>(h) * NetworkShape::kOutputs, NetworkShape::kOutputs);
+    row(hidden_start + static_cast<std::size_t>(h) * NetworkShape::kOutputs,
+        NetworkShape::kOutputs);
   return out;
 }
 
@@ -85,27 +86,34 @@ Weights parse_weights(std::string_view text, const std::string& source_name) {
                                  where(lines[0].first)));
   for (double v : header)
     if (v != std::floor(v) || v < 0 || v > 1e6)
-      throw InputError(fmt::format("{}: header value {} is not a valid count", where(lines[0].first), v));
+      throw InputError(
+          fmt::format("{}: header value {} is not a valid count", where(lines[0].first), v));
   if (header[0] != NetworkShape::kSensors || header[2] != NetworkShape::kOutputs)
-    throw InputError(fmt::format("{}: header gives {} inputs and {} outputs; mightysim networks have {} and {}",
-                                 where(lines[0].first), header[0], header[2], NetworkShape::kSensors,
-                                 NetworkShape::kOutputs));
-  if (header[1] < 1) throw InputError(fmt::format("{}: hidden must be at least 1", where(lines[0].first)));
+    throw InputError(
+        fmt::format("{}: header gives {} inputs and {} outputs; mightysim networks have {} and {}",
+                    where(lines[0].first), header[0], header[2], NetworkShape::kSensors,
+                    NetworkShape::kOutputs));
+  if (header[1] < 1)
+    throw InputError(fmt::format("{}: hidden must be at least 1", where(lines[0].first)));
   if (header.size() == 5 && header[4] != 0 && header[4] != 1)
     throw InputError(fmt::format("{}: the bias field must be 0 or 1", where(lines[0].first)));
   Weights weights;
-  weights.shape = {static_cast<int>(header[1]), static_cast<int>(header[3]), header.size() == 5 && header[4] == 1};
+  weights.shape = {static_cast<int>(header[1]), static_cast<int>(header[3]),
+                   header.size() == 5 && header[4] == 1};
   const NetworkShape& s = weights.shape;
   const std::size_t expected_rows = static_cast<std::size_t>(s.inputs()) + s.hidden;
   if (lines.size() - 1 != expected_rows)
-    throw InputError(fmt::format("{}: expected {} weight rows after the header ({} inputs + {} hidden), found {}",
-                                 source_name, expected_rows, s.inputs(), s.hidden, lines.size() - 1));
+    throw InputError(fmt::format(
+        "{}: expected {} weight rows after the header ({} inputs + {} hidden), found {}",
+        source_name, expected_rows, s.inputs(), s.hidden, lines.size() - 1));
   weights.values.reserve(s.weight_count());
   for (std::size_t r = 1; r < lines.size(); ++r) {
     const std::vector<double> row = parse_numbers(lines[r].second, where(lines[r].first));
-    const std::size_t width = r <= static_cast<std::size_t>(s.inputs()) ? s.hidden : NetworkShape::kOutputs;
+    const std::size_t width =
+        r <= static_cast<std::size_t>(s.inputs()) ? s.hidden : NetworkShape::kOutputs;
     if (row.size() != width)
-      throw InputError(fmt::format("{}: expected {} numbers, found {}", where(lines[r].first), width, row.size()));
+      throw InputError(fmt::format("{}: expected {} numbers, found {}", where(lines[r].first),
+                                   width, row.size()));
     weights.values.insert(weights.values.end(), row.begin(), row.end());
   }
   return weights;
@@ -130,7 +138,8 @@ std::vector<double> forward_reference(const Weights& weights, std::span<const do
   std::vector<double> out(NetworkShape::kOutputs);
   for (int o = 0; o < NetworkShape::kOutputs; ++o) {
     double sum = 0;
-    for (int h = 0; h < s.hidden; ++h) sum += weights.values[base + h * NetworkShape::kOutputs + o] * hidden[h];
+    for (int h = 0; h < s.hidden; ++h)
+      sum += weights.values[base + h * NetworkShape::kOutputs + o] * hidden[h];
     out[o] = sigmoid(sum);
   }
   return out;

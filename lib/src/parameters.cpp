@@ -11,7 +11,9 @@
 
 namespace mightysim {
 
-std::string format_real(double value) { return fmt::format("{:.17g}", value); }
+std::string format_real(double value) {
+  return fmt::format("{:.17g}", value);
+}
 
 namespace {
 
@@ -22,7 +24,8 @@ std::string trim(const std::string& text) {
   return text.substr(first, last - first + 1);
 }
 
-[[noreturn]] void bad_value(const std::string& key, const std::string& text, const std::string& reason) {
+[[noreturn]] void bad_value(const std::string& key, const std::string& text,
+                            const std::string& reason) {
   throw InputError(fmt::format("{} = '{}': {}", key, text, reason));
 }
 
@@ -34,7 +37,8 @@ double parse_real(const std::string& key, const std::string& raw) {
   const auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
   if (text.empty() || ec == std::errc::invalid_argument || ptr != text.data() + text.size())
     bad_value(key, raw, "not a number");
-  if (ec == std::errc::result_out_of_range || !std::isfinite(value)) bad_value(key, raw, "not a finite number");
+  if (ec == std::errc::result_out_of_range || !std::isfinite(value))
+    bad_value(key, raw, "not a finite number");
   return value;
 }
 
@@ -61,7 +65,8 @@ std::uint64_t parse_u64(const std::string& key, const std::string& raw) {
 
 bool parse_bool(const std::string& key, const std::string& raw) {
   std::string text = trim(raw);
-  std::transform(text.begin(), text.end(), text.begin(), [](unsigned char c) { return std::tolower(c); });
+  std::transform(text.begin(), text.end(), text.begin(),
+                 [](unsigned char c) { return std::tolower(c); });
   if (text == "true" || text == "1" || text == "yes" || text == "on") return true;
   if (text == "false" || text == "0" || text == "no" || text == "off") return false;
   bad_value(key, raw, "not a boolean (true/false)");
@@ -72,19 +77,22 @@ std::vector<double> parse_reals(const std::string& key, const std::string& raw, 
   std::vector<double> values;
   std::string token;
   while (in >> token) values.push_back(parse_real(key, token));
-  if (values.size() != count) bad_value(key, raw, fmt::format("expected {} numbers, found {}", count, values.size()));
+  if (values.size() != count)
+    bad_value(key, raw, fmt::format("expected {} numbers, found {}", count, values.size()));
   return values;
 }
 
 namespace {
 
 std::string one(const std::string& key, const std::vector<std::string>& values) {
-  if (values.size() != 1) throw InputError(fmt::format("{}: given {} times; give it once", key, values.size()));
+  if (values.size() != 1)
+    throw InputError(fmt::format("{}: given {} times; give it once", key, values.size()));
   return values[0];
 }
 
 std::string rect_text(const Rect& r) {
-  return fmt::format("{} {} {} {}", format_real(r.x0), format_real(r.y0), format_real(r.x1), format_real(r.y1));
+  return fmt::format("{} {} {} {}", format_real(r.x0), format_real(r.y0), format_real(r.x1),
+                     format_real(r.y1));
 }
 
 Rect parse_rect(const std::string& key, const std::string& text) {
@@ -93,10 +101,12 @@ Rect parse_rect(const std::string& key, const std::string& text) {
 }
 
 template <class T>
-Parameter real_parameter(std::string key, T ModelConfig::*section, double T::*field, std::string unit,
-                         std::string range, std::string help) {
+Parameter real_parameter(std::string key, T ModelConfig::*section, double T::*field,
+                         std::string unit, std::string range, std::string help) {
   Parameter p{key, std::move(unit), std::move(range), std::move(help)};
-  p.get = [section, field](const ModelConfig& c) { return std::vector{format_real(c.*section.*field)}; };
+  p.get = [section, field](const ModelConfig& c) {
+    return std::vector{format_real(c.*section.*field)};
+  };
   p.set = [key, section, field](ModelConfig& c, const std::vector<std::string>& v) {
     c.*section.*field = parse_real(key, one(key, v));
   };
@@ -104,10 +114,12 @@ Parameter real_parameter(std::string key, T ModelConfig::*section, double T::*fi
 }
 
 template <class T>
-Parameter count_parameter(std::string key, T ModelConfig::*section, int T::*field, std::string range,
-                          std::string help) {
+Parameter count_parameter(std::string key, T ModelConfig::*section, int T::*field,
+                          std::string range, std::string help) {
   Parameter p{key, "", std::move(range), std::move(help)};
-  p.get = [section, field](const ModelConfig& c) { return std::vector{std::to_string(c.*section.*field)}; };
+  p.get = [section, field](const ModelConfig& c) {
+    return std::vector{std::to_string(c.*section.*field)};
+  };
   p.set = [key, section, field](ModelConfig& c, const std::vector<std::string>& v) {
     c.*section.*field = parse_count(key, one(key, v));
   };
@@ -117,10 +129,10 @@ Parameter count_parameter(std::string key, T ModelConfig::*section, int T::*fiel
 std::vector<Parameter> build_parameters() {
   std::vector<Parameter> table;
   using M = ModelConfig;
-  table.push_back(real_parameter("world.width", &M::world, &WorldConfig::width, "world units", "(0, 1e6]",
-                                 "world width; origin at the lower left (text: 100)"));
-  table.push_back(real_parameter("world.height", &M::world, &WorldConfig::height, "world units", "(0, 1e6]",
-                                 "world height (text: 100)"));
+  table.push_back(real_parameter("world.width", &M::world, &WorldConfig::width, "world units",
+                                 "(0, 1e6]", "world width; origin at the lower left (text: 100)"));
+  table.push_back(real_parameter("world.height", &M::world, &WorldConfig::height, "world units",
+                                 "(0, 1e6]", "world height (text: 100)"));
   table.push_back(real_parameter("world.cell", &M::world, &WorldConfig::cell, "world units", "> 0",
                                  "side of a square coverage cell (text: 5, so 400 cells)"));
   {
@@ -142,7 +154,8 @@ std::vector<Parameter> build_parameters() {
     table.push_back(p);
   }
   {
-    Parameter p{"world.charger", "world units", "inside the world", "charger region 'x0 y0 x1 y1' (listing: 0 0 20 20)"};
+    Parameter p{"world.charger", "world units", "inside the world",
+                "charger region 'x0 y0 x1 y1' (listing: 0 0 20 20)"};
     p.get = [](const M& c) { return std::vector{rect_text(c.world.charger)}; };
     p.set = [](M& c, const std::vector<std::string>& v) {
       c.world.charger = parse_rect("world.charger", one("world.charger", v));
@@ -150,11 +163,13 @@ std::vector<Parameter> build_parameters() {
     table.push_back(p);
   }
   {
-    Parameter p{"world.start", "world units, radians", "inside the world, outside obstacles, heading in [0, 2pi)",
+    Parameter p{"world.start", "world units, radians",
+                "inside the world, outside obstacles, heading in [0, 2pi)",
                 "start pose 'x y heading' (listing: 10 10 0)"};
     p.get = [](const M& c) {
       const Pose& s = c.world.start;
-      return std::vector{fmt::format("{} {} {}", format_real(s.x), format_real(s.y), format_real(s.heading))};
+      return std::vector{
+          fmt::format("{} {} {}", format_real(s.x), format_real(s.y), format_real(s.heading))};
     };
     p.set = [](M& c, const std::vector<std::string>& v) {
       const auto r = parse_reals("world.start", one("world.start", v), 3);
@@ -162,18 +177,22 @@ std::vector<Parameter> build_parameters() {
     };
     table.push_back(p);
   }
-  table.push_back(real_parameter("robot.wheelbase", &M::robot, &RobotConfig::wheelbase, "world units", "> 0",
-                                 "heading change per step = (right - left) / wheelbase (listing: 3)"));
-  table.push_back(real_parameter("robot.whisker_length", &M::robot, &RobotConfig::whisker_length, "world units",
-                                 ">= 0", "distance of the whisker test points from the centre (listing: 4)"));
-  table.push_back(real_parameter("robot.whisker_angle", &M::robot, &RobotConfig::whisker_angle, "radians",
-                                 "[0, pi]", "whisker angle either side of the heading (listing: 0.698132)"));
-  table.push_back(count_parameter("network.hidden", &M::network, &NetworkConfig::hidden, "[1, 4096]",
-                                  "hidden sigmoid units (text: 14)"));
+  table.push_back(
+      real_parameter("robot.wheelbase", &M::robot, &RobotConfig::wheelbase, "world units", "> 0",
+                     "heading change per step = (right - left) / wheelbase (listing: 3)"));
+  table.push_back(
+      real_parameter("robot.whisker_length", &M::robot, &RobotConfig::whisker_length, "world units",
+                     ">= 0", "distance of the whisker test points from the centre (listing: 4)"));
+  table.push_back(real_parameter("robot.whisker_angle", &M::robot, &RobotConfig::whisker_angle,
+                                 "radians", "[0, pi]",
+                                 "whisker angle either side of the heading (listing: 0.698132)"));
+  table.push_back(count_parameter("network.hidden", &M::network, &NetworkConfig::hidden,
+                                  "[1, 4096]", "hidden sigmoid units (text: 14)"));
   table.push_back(count_parameter("network.delay", &M::network, &NetworkConfig::delay, "[0, 64]",
                                   "output delay lines fed back as inputs (text: 0, 1 or 2)"));
   {
-    Parameter p{"network.bias", "", "true or false", "append a constant input 1 (text and listing: no bias)"};
+    Parameter p{"network.bias", "", "true or false",
+                "append a constant input 1 (text and listing: no bias)"};
     p.get = [](const M& c) { return std::vector<std::string>{c.network.bias ? "true" : "false"}; };
     p.set = [](M& c, const std::vector<std::string>& v) {
       c.network.bias = parse_bool("network.bias", one("network.bias", v));
@@ -182,7 +201,8 @@ std::vector<Parameter> build_parameters() {
   }
   {
     Parameter p{"numerics.math", "", "vector or libm",
-                "exp/sin/cos: 'vector' SIMD polynomials (fast, ~1 ulp) or 'libm' per lane (as the listing)"};
+                "exp/sin/cos: 'vector' SIMD polynomials (fast, ~1 ulp) or 'libm' per lane (as the "
+                "listing)"};
     p.get = [](const M& c) {
       return std::vector<std::string>{c.numerics.math == MathMode::vector ? "vector" : "libm"};
     };
@@ -201,7 +221,8 @@ std::vector<Parameter> build_parameters() {
                                   "swarm size (listing: 10)"));
   table.push_back(count_parameter("pso.generations", &M::pso, &PsoConfig::generations, "[0, 1e8]",
                                   "generations after the initial swarm (text: 1000)"));
-  table.push_back(real_parameter("pso.w", &M::pso, &PsoConfig::w, "", "[0, 2)", "inertia weight (text: 0.8)"));
+  table.push_back(
+      real_parameter("pso.w", &M::pso, &PsoConfig::w, "", "[0, 2)", "inertia weight (text: 0.8)"));
   table.push_back(real_parameter("pso.c1", &M::pso, &PsoConfig::c1, "", ">= 0",
                                  "cognitive coefficient (text: 2.0; listing: 1.2)"));
   table.push_back(real_parameter("pso.c2", &M::pso, &PsoConfig::c2, "", ">= 0",
@@ -213,17 +234,22 @@ std::vector<Parameter> build_parameters() {
   {
     Parameter p{"fitness.function", "", "two_phase", "fitness function (text: two_phase)"};
     p.get = [](const M& c) { return std::vector{c.fitness.function}; };
-    p.set = [](M& c, const std::vector<std::string>& v) { c.fitness.function = one("fitness.function", v); };
+    p.set = [](M& c, const std::vector<std::string>& v) {
+      c.fitness.function = one("fitness.function", v);
+    };
     table.push_back(p);
   }
-  table.push_back(count_parameter("fitness.coverage_steps", &M::fitness, &FitnessConfig::coverage_steps,
-                                  "[1, 1e8]", "phase 1 (coverage) step budget (text: 5000)"));
-  table.push_back(count_parameter("fitness.charge_steps", &M::fitness, &FitnessConfig::charge_steps, "[0, 1e8]",
+  table.push_back(count_parameter("fitness.coverage_steps", &M::fitness,
+                                  &FitnessConfig::coverage_steps, "[1, 1e8]",
+                                  "phase 1 (coverage) step budget (text: 5000)"));
+  table.push_back(count_parameter("fitness.charge_steps", &M::fitness, &FitnessConfig::charge_steps,
+                                  "[0, 1e8]",
                                   "phase 2 (return to charger) step budget (text: 5000)"));
-  table.push_back(count_parameter("fitness.coverage_target", &M::fitness, &FitnessConfig::coverage_target,
-                                  "[0, cells]",
-                                  "cells that end phase 1 (a >= test); 0 = all cells (text: 400; listing: 100)"));
-  std::sort(table.begin(), table.end(), [](const Parameter& a, const Parameter& b) { return a.key < b.key; });
+  table.push_back(count_parameter(
+      "fitness.coverage_target", &M::fitness, &FitnessConfig::coverage_target, "[0, cells]",
+      "cells that end phase 1 (a >= test); 0 = all cells (text: 400; listing: 100)"));
+  std::sort(table.begin(), table.end(),
+            [](const Parameter& a, const Parameter& b) { return a.key < b.key; });
   return table;
 }
 

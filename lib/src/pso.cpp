@@ -11,12 +11,15 @@
 namespace mightysim {
 
 BatchObjective batch_of(std::function<double(std::span<const double>)> per_vector, int dimension) {
-  return [per_vector = std::move(per_vector), dimension](std::span<const double> positions, std::span<double> fitness) {
-    for (std::size_t p = 0; p < fitness.size(); ++p) fitness[p] = per_vector(positions.subspan(p * dimension, dimension));
+  return [per_vector = std::move(per_vector), dimension](std::span<const double> positions,
+                                                         std::span<double> fitness) {
+    for (std::size_t p = 0; p < fitness.size(); ++p)
+      fitness[p] = per_vector(positions.subspan(p * dimension, dimension));
   };
 }
 
-Pso::Pso(const PsoConfig& config, int dimension, std::uint64_t seed) : config_(config), dimension_(dimension), rng_(seed) {
+Pso::Pso(const PsoConfig& config, int dimension, std::uint64_t seed)
+    : config_(config), dimension_(dimension), rng_(seed) {
   const auto fail = [](const char* key, double value, const char* rule) {
     throw InputError(fmt::format("{} = {}: {}", key, value, rule));
   };
@@ -25,8 +28,10 @@ Pso::Pso(const PsoConfig& config, int dimension, std::uint64_t seed) : config_(c
   if (!(config.w >= 0 && config.w < 2)) fail("pso.w", config.w, "must be in [0, 2)");
   if (!(config.c1 >= 0) || !std::isfinite(config.c1)) fail("pso.c1", config.c1, "must be >= 0");
   if (!(config.c2 >= 0) || !std::isfinite(config.c2)) fail("pso.c2", config.c2, "must be >= 0");
-  if (!(config.init_range > 0) || !std::isfinite(config.init_range)) fail("pso.init_range", config.init_range, "must be > 0");
-  if (!(config.vmax >= 0) || !std::isfinite(config.vmax)) fail("pso.vmax", config.vmax, "must be >= 0");
+  if (!(config.init_range > 0) || !std::isfinite(config.init_range))
+    fail("pso.init_range", config.init_range, "must be > 0");
+  if (!(config.vmax >= 0) || !std::isfinite(config.vmax))
+    fail("pso.vmax", config.vmax, "must be >= 0");
   if (dimension < 1) throw std::invalid_argument("Pso: dimension must be >= 1");
   const std::size_t n = static_cast<std::size_t>(config.particles) * dimension;
   positions_.assign(n, 0.0);
@@ -37,21 +42,34 @@ Pso::Pso(const PsoConfig& config, int dimension, std::uint64_t seed) : config_(c
   gbest_position_.assign(dimension, 0.0);
 }
 
-void Pso::initialise(const BatchObjective& objective) {
+std::span<const double> Pso::start() {
   for (double& x : positions_) x = rng_.uniform(-config_.init_range, config_.init_range);
   std::fill(velocities_.begin(), velocities_.end(), 0.0);
   initialised_ = false;
-  evaluate_and_update(objective, 0);
-  initialised_ = true;
+  last_ = GenerationRecord{};
+  return positions_;
+}
+
+std::span<const double> Pso::advance() {
+  if (!initialised_) throw std::logic_error("Pso::advance before the initial swarm was accepted");
+  move();
+  return positions_;
+}
+
+void Pso::initialise(const BatchObjective& objective) {
+  start();
+  objective(positions_, fitness_);
+  accept(fitness_);
 }
 
 void Pso::step(const BatchObjective& objective) {
-  if (!initialised_) throw std::logic_error("Pso::step before initialise");
-  move();
-  evaluate_and_update(objective, last_.generation + 1);
+  advance();
+  objective(positions_, fitness_);
+  accept(fitness_);
 }
 
-void Pso::run(const BatchObjective& objective, const std::function<void(const GenerationRecord&)>& observer) {
+void Pso::run(const BatchObjective& objective,
+              const std::function<void(const GenerationRecord&)>& observer) {
   initialise(objective);
   if (observer) observer(last_);
   for (int g = 1; g <= config_.generations; ++g) {
@@ -60,20 +78,25 @@ void Pso::run(const BatchObjective& objective, const std::function<void(const Ge
   }
 }
 
-void Pso::evaluate_and_update(const BatchObjective& objective, int generation) {
-  objective(positions_, fitness_);
+const GenerationRecord& Pso::accept(std::span<const double> fitness) {
+  if (static_cast<int>(fitness.size()) != config_.particles)
+    throw std::invalid_argument("Pso::accept: one fitness per particle");
+  if (fitness.data() != fitness_.data())
+    std::copy(fitness.begin(), fitness.end(), fitness_.begin());
   GenerationRecord record;
-  record.generation = generation;
+  record.generation = initialised_ ? last_.generation + 1 : 0;
   double sum = 0;
   double best = fitness_[0];
   for (int p = 0; p < config_.particles; ++p) {
     const double f = fitness_[p];
     sum += f;
     best = std::max(best, f);
-    const auto row = std::span(positions_).subspan(static_cast<std::size_t>(p) * dimension_, dimension_);
+    const auto row =
+        std::span(positions_).subspan(static_cast<std::size_t>(p) * dimension_, dimension_);
     if (!initialised_ || f > pbest_fitness_[p]) {
       pbest_fitness_[p] = f;
-      std::copy(row.begin(), row.end(), pbest_positions_.begin() + static_cast<std::ptrdiff_t>(p) * dimension_);
+      std::copy(row.begin(), row.end(),
+                pbest_positions_.begin() + static_cast<std::ptrdiff_t>(p) * dimension_);
     }
     if ((!initialised_ && p == 0) || f > gbest_fitness_) {
       gbest_fitness_ = f;
@@ -85,6 +108,8 @@ void Pso::evaluate_and_update(const BatchObjective& objective, int generation) {
   record.population_mean = sum / config_.particles;
   record.population_best = best;
   last_ = record;
+  initialised_ = true;
+  return last_;
 }
 
 void Pso::move() {
@@ -95,7 +120,8 @@ void Pso::move() {
 }
 
 void Pso::move_with(std::span<const double> random_pairs) {
-  if (random_pairs.size() != positions_.size() * 2) throw std::invalid_argument("move_with: need 2 numbers per dimension");
+  if (random_pairs.size() != positions_.size() * 2)
+    throw std::invalid_argument("move_with: need 2 numbers per dimension");
   std::size_t next = 0;
   for (int p = 0; p < config_.particles; ++p) {
     const std::size_t base = static_cast<std::size_t>(p) * dimension_;
@@ -104,7 +130,8 @@ void Pso::move_with(std::span<const double> random_pairs) {
       const double r2 = random_pairs[next++];
       double& v = velocities_[base + d];
       const double x = positions_[base + d];
-      v = config_.w * v + config_.c1 * r1 * (pbest_positions_[base + d] - x) + config_.c2 * r2 * (gbest_position_[d] - x);
+      v = config_.w * v + config_.c1 * r1 * (pbest_positions_[base + d] - x) +
+          config_.c2 * r2 * (gbest_position_[d] - x);
       if (config_.vmax > 0) v = std::clamp(v, -config_.vmax, config_.vmax);
       positions_[base + d] = x + v;
     }

@@ -6,34 +6,62 @@
 
 namespace mightysim {
 
-TrainingResult train(const ModelConfig& config, std::uint64_t seed,
-                     const std::function<void(const GenerationLog&)>& on_generation,
-                     const std::atomic<bool>* cancel) {
+std::vector<TrainingResult> train_group(const ModelConfig& config,
+                                        std::span<const TrialSpec> trials,
+                                        const std::atomic<bool>* cancel) {
   config.validate();
   Evaluator evaluator(config);
   const NetworkShape shape = evaluator.shape();
-  Pso pso(config.pso, shape.weight_count(), seed);
-  std::vector<EpisodeResult> episodes(config.pso.particles);
-  const BatchObjective objective = [&](std::span<const double> positions, std::span<double> fitness) {
+  const int particles = config.pso.particles;
+  const std::size_t dimension = static_cast<std::size_t>(shape.weight_count());
+  std::vector<Pso> swarms;
+  swarms.reserve(trials.size());
+  for (const auto& trial : trials)
+    swarms.emplace_back(config.pso, shape.weight_count(), trial.seed);
+  std::vector<TrainingResult> results(trials.size());
+  std::vector<double> positions(trials.size() * particles * dimension);
+  std::vector<EpisodeResult> episodes(trials.size() * particles);
+  std::vector<double> fitness(particles);
+
+  for (int generation = 0; generation <= config.pso.generations; ++generation) {
     if (cancel && cancel->load(std::memory_order_relaxed)) throw Cancelled();
+    for (std::size_t t = 0; t < swarms.size(); ++t) {
+      const auto swarm = generation == 0 ? swarms[t].start() : swarms[t].advance();
+      std::copy(swarm.begin(), swarm.end(),
+                positions.begin() + static_cast<std::ptrdiff_t>(t * particles * dimension));
+    }
     evaluator.evaluate(positions, episodes);
-    for (std::size_t p = 0; p < episodes.size(); ++p) fitness[p] = episodes[p].fitness;
-  };
-  TrainingResult result;
-  result.seed = seed;
-  pso.run(objective, [&](const GenerationRecord& record) {
-    if (record.gbest_improved_by >= 0) result.best_result = episodes[record.gbest_improved_by];
-    if (on_generation)
-      on_generation({record.generation, record.gbest_fitness, result.best_result.coverage, result.best_result.charge,
-                     record.population_mean, record.population_best});
-  });
-  const auto gbest = pso.gbest_position();
-  result.best = {shape, std::vector<double>(gbest.begin(), gbest.end())};
-  const EpisodeResult replay = evaluator.evaluate_one(gbest, &result.best_path);
-  if (!(replay == result.best_result))
-    throw std::logic_error(fmt::format("re-evaluating the gbest gave fitness {} instead of the recorded {}",
-                                       replay.fitness, result.best_result.fitness));
-  return result;
+    for (std::size_t t = 0; t < swarms.size(); ++t) {
+      const EpisodeResult* own = &episodes[t * particles];
+      for (int p = 0; p < particles; ++p) fitness[p] = own[p].fitness;
+      const GenerationRecord& record = swarms[t].accept(fitness);
+      TrainingResult& result = results[t];
+      if (record.gbest_improved_by >= 0) result.best_result = own[record.gbest_improved_by];
+      if (trials[t].on_generation)
+        trials[t].on_generation({record.generation, record.gbest_fitness,
+                                 result.best_result.coverage, result.best_result.charge,
+                                 record.population_mean, record.population_best});
+    }
+  }
+  for (std::size_t t = 0; t < swarms.size(); ++t) {
+    TrainingResult& result = results[t];
+    result.seed = trials[t].seed;
+    const auto gbest = swarms[t].gbest_position();
+    result.best = {shape, std::vector<double>(gbest.begin(), gbest.end())};
+    const EpisodeResult replay = evaluator.evaluate_one(gbest, &result.best_path);
+    if (!(replay == result.best_result))
+      throw std::logic_error(fmt::format(
+          "re-evaluating the gbest of seed {} gave fitness {} instead of the recorded {}",
+          result.seed, replay.fitness, result.best_result.fitness));
+  }
+  return results;
+}
+
+TrainingResult train(const ModelConfig& config, std::uint64_t seed,
+                     const std::function<void(const GenerationLog&)>& on_generation,
+                     const std::atomic<bool>* cancel) {
+  const TrialSpec trial{seed, on_generation};
+  return std::move(train_group(config, std::span(&trial, 1), cancel).front());
 }
 
 std::string generations_csv_header() {
@@ -41,14 +69,15 @@ std::string generations_csv_header() {
 }
 
 std::string generations_csv_line(const GenerationLog& log) {
-  return fmt::format("{},{},{},{},{},{}\n", log.generation, log.gbest_fitness, log.gbest_coverage, log.gbest_charge,
-                     log.population_mean, log.population_best);
+  return fmt::format("{},{},{},{},{},{}\n", log.generation, log.gbest_fitness, log.gbest_coverage,
+                     log.gbest_charge, log.population_mean, log.population_best);
 }
 
 std::string format_best_path(const std::vector<PathPoint>& path) {
   std::string out = "x\ty\tphase\n";
   for (const auto& p : path)
-    out += fmt::format("{:.17g}\t{:.17g}\t{}\n", p.x, p.y, p.phase == Phase::coverage ? "coverage" : "charge");
+    out += fmt::format("{:.17g}\t{:.17g}\t{}\n", p.x, p.y,
+                       p.phase == Phase::coverage ? "coverage" : "charge");
   return out;
 }
 
@@ -58,6 +87,8 @@ std::string format_paper_path(const std::vector<PathPoint>& path) {
   return out;
 }
 
-std::string paper_fitness_line(const GenerationLog& log) { return fmt::format("{}\n", log.gbest_fitness); }
+std::string paper_fitness_line(const GenerationLog& log) {
+  return fmt::format("{}\n", log.gbest_fitness);
+}
 
 }  // namespace mightysim

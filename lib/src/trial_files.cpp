@@ -22,8 +22,8 @@ std::string trial_summary_json(const ModelConfig& config, const TrainingResult& 
   return j.dump(2) + "\n";
 }
 
-void write_trial_files(const std::filesystem::path& dir, const ModelConfig& config, const TrainingResult& result,
-                       const std::string& generations_csv) {
+void write_trial_files(const std::filesystem::path& dir, const ModelConfig& config,
+                       const TrainingResult& result, const std::string& generations_csv) {
   write_file_atomically(dir / "generations.csv", generations_csv);
   write_weights(dir / "best.weights", result.best);
   write_file_atomically(dir / "best_path.tsv", format_best_path(result.best_path));

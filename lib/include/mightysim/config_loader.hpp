@@ -14,7 +14,8 @@ namespace mightysim {
 namespace po = boost::program_options;
 
 // Adds every entry of `table` as `--section.key` (values kept as text, parsed by the table).
-void add_parameter_options(po::options_description& description, const std::vector<Parameter>& table);
+void add_parameter_options(po::options_description& description,
+                           const std::vector<Parameter>& table);
 
 // Where options came from, so messages can name the file and line of a bad value.
 struct OptionSources {
@@ -25,14 +26,15 @@ struct OptionSources {
 };
 
 // Parses the command line into `vm` (not notified) and records the keys it gave.
-void parse_command_line(const std::vector<std::string>& args, const po::options_description& description,
-                        po::variables_map& vm, OptionSources& sources);
+void parse_command_line(const std::vector<std::string>& args,
+                        const po::options_description& description, po::variables_map& vm,
+                        OptionSources& sources);
 
 // Parses the INI file with parse_config_file into `vm` (keys already given on the command line
 // keep their values). Unknown keys, syntax errors, an empty or missing file: InputError naming
 // the file (and the line where it can be found).
-void parse_config_file(const std::string& path, const po::options_description& file_options, po::variables_map& vm,
-                       OptionSources& sources);
+void parse_config_file(const std::string& path, const po::options_description& file_options,
+                       po::variables_map& vm, OptionSources& sources);
 
 // Applies the model parameters present in `vm` to the defaults and validates the result.
 ModelConfig build_model_config(const po::variables_map& vm, const OptionSources& sources);

@@ -50,7 +50,8 @@ class Evaluator {
   void evaluate(std::span<const double> positions, std::span<EpisodeResult> results);
 
   // Evaluates one network through the same kernel; appends each move to `path` when given.
-  EpisodeResult evaluate_one(std::span<const double> weights, std::vector<PathPoint>* path = nullptr);
+  EpisodeResult evaluate_one(std::span<const double> weights,
+                             std::vector<PathPoint>* path = nullptr);
 
  private:
   NetworkShape shape_;

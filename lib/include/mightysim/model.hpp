@@ -36,8 +36,8 @@ struct WorldConfig {
 };
 
 struct RobotConfig {
-  double wheelbase = 3;           // > 0; heading change = (right - left) / wheelbase (listing)
-  double whisker_length = 4;      // >= 0, distance of the whisker test points (listing: 4)
+  double wheelbase = 3;             // > 0; heading change = (right - left) / wheelbase (listing)
+  double whisker_length = 4;        // >= 0, distance of the whisker test points (listing: 4)
   double whisker_angle = 0.698132;  // radians from the heading, in [0, pi] (listing: 0.698132)
 };
 
@@ -56,20 +56,20 @@ struct NumericsConfig {
 };
 
 struct PsoConfig {
-  int particles = 10;      // swarm size, >= 1 (listing: 10; the text does not say)
-  int generations = 1000;  // >= 0 (text: 1000); generation 0 is the initial swarm
-  double w = 0.8;          // inertia, [0, 2) (text: 0.8)
-  double c1 = 2.0;         // cognitive coefficient, >= 0 (text: 2.0; listing: 1.2)
-  double c2 = 2.0;         // social coefficient, >= 0 (text: 2.0; listing: 1.2)
-  double init_range = 0.5; // initial positions U(-r, r), > 0 (listing: rand()/RAND_MAX - 0.5)
-  double vmax = 0;         // velocity clamp per dimension, >= 0; 0 = off (listing: none)
+  int particles = 10;       // swarm size, >= 1 (listing: 10; the text does not say)
+  int generations = 1000;   // >= 0 (text: 1000); generation 0 is the initial swarm
+  double w = 0.8;           // inertia, [0, 2) (text: 0.8)
+  double c1 = 2.0;          // cognitive coefficient, >= 0 (text: 2.0; listing: 1.2)
+  double c2 = 2.0;          // social coefficient, >= 0 (text: 2.0; listing: 1.2)
+  double init_range = 0.5;  // initial positions U(-r, r), > 0 (listing: rand()/RAND_MAX - 0.5)
+  double vmax = 0;          // velocity clamp per dimension, >= 0; 0 = off (listing: none)
 };
 
 struct FitnessConfig {
   std::string function = "two_phase";  // the fitness function's name
-  int coverage_steps = 5000;  // phase 1 step budget, >= 1 (text: 5000)
-  int charge_steps = 5000;    // phase 2 step budget, >= 0 (text: 5000)
-  int coverage_target = 0;    // cells that end phase 1 (>=); 0 = all cells (text: 400)
+  int coverage_steps = 5000;           // phase 1 step budget, >= 1 (text: 5000)
+  int charge_steps = 5000;             // phase 2 step budget, >= 0 (text: 5000)
+  int coverage_target = 0;             // cells that end phase 1 (>=); 0 = all cells (text: 400)
 };
 
 struct ModelConfig {
@@ -82,7 +82,9 @@ struct ModelConfig {
 
   // Throws InputError naming the key, the value and the rule broken.
   void validate() const;
-  int coverage_target() const { return fitness.coverage_target > 0 ? fitness.coverage_target : world.cells(); }
+  int coverage_target() const {
+    return fitness.coverage_target > 0 ? fitness.coverage_target : world.cells();
+  }
 };
 
 }  // namespace mightysim

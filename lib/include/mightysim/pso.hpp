@@ -14,7 +14,8 @@ namespace mightysim {
 
 // Evaluates every row of `positions` (particles x dimension, row-major) at once and writes one
 // fitness per row. Batching lets the simulator step all particles of a generation in lockstep.
-using BatchObjective = std::function<void(std::span<const double> positions, std::span<double> fitness)>;
+using BatchObjective =
+    std::function<void(std::span<const double> positions, std::span<double> fitness)>;
 
 // Adapts a per-vector function (sphere, Rastrigin, ...) to a batch objective.
 BatchObjective batch_of(std::function<double(std::span<const double>)> per_vector, int dimension);
@@ -38,7 +39,8 @@ class Pso {
   // One generation: move every particle, then evaluate and update pbest and gbest (strict >).
   void step(const BatchObjective& objective);
   // initialise, then config.generations steps; the observer sees every generation's record.
-  void run(const BatchObjective& objective, const std::function<void(const GenerationRecord&)>& observer);
+  void run(const BatchObjective& objective,
+           const std::function<void(const GenerationRecord&)>& observer);
 
   int dimension() const { return dimension_; }
   int particles() const { return config_.particles; }
@@ -50,18 +52,25 @@ class Pso {
   std::span<const double> gbest_position() const { return gbest_position_; }
   double gbest_fitness() const { return gbest_fitness_; }
 
+  // The same steps split in two, so that several swarms can share one batch evaluation:
+  // `start` draws the initial swarm, `advance` moves it; both return the positions to evaluate.
+  // `accept` takes their fitness, updates pbest and gbest and returns the generation's record.
+  std::span<const double> start();
+  std::span<const double> advance();
+  const GenerationRecord& accept(std::span<const double> fitness);
+
   // Moves the swarm by the update equations with the given random numbers (r1 and r2 interleaved
   // per dimension, particle-major) instead of drawing them; for hand-checked tests.
   void move_with(std::span<const double> random_pairs);
 
  private:
-  void evaluate_and_update(const BatchObjective& objective, int generation);
   void move();
 
   PsoConfig config_;
   int dimension_;
   Rng rng_;
-  std::vector<double> positions_, velocities_, pbest_positions_, pbest_fitness_, fitness_, gbest_position_;
+  std::vector<double> positions_, velocities_, pbest_positions_, pbest_fitness_, fitness_,
+      gbest_position_;
   std::vector<double> random_pairs_;  // scratch for move()
   double gbest_fitness_ = 0;
   bool initialised_ = false;

@@ -3,6 +3,7 @@
 #include <atomic>
 #include <cstdint>
 #include <functional>
+#include <span>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -42,6 +43,20 @@ class Cancelled : public std::runtime_error {
 TrainingResult train(const ModelConfig& config, std::uint64_t seed,
                      const std::function<void(const GenerationLog&)>& on_generation,
                      const std::atomic<bool>* cancel = nullptr);
+
+// One trial of a group: its seed and the callback that receives its generations.
+struct TrialSpec {
+  std::uint64_t seed = 0;
+  std::function<void(const GenerationLog&)> on_generation;
+};
+
+// Trains several trials of one model at once. Their swarms advance generation by generation
+// and all their particles are evaluated in one lockstep batch, which fills the kernel's SIMD
+// blocks (10 particles alone leave 6 of 16 lanes idle). Lanes never interact, so every trial's
+// result is bit-identical to train(config, seed) run alone: grouping is a speed choice only.
+std::vector<TrainingResult> train_group(const ModelConfig& config,
+                                        std::span<const TrialSpec> trials,
+                                        const std::atomic<bool>* cancel = nullptr);
 
 // generations.csv: header and one line per generation (numbers in shortest round-trip form).
 std::string generations_csv_header();

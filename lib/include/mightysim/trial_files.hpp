@@ -12,7 +12,7 @@ std::string trial_summary_json(const ModelConfig& config, const TrainingResult& 
 
 // Writes generations.csv, best.weights, best_path.tsv and summary.json into `dir`, each
 // atomically; summary.json goes last, so its presence marks a complete trial.
-void write_trial_files(const std::filesystem::path& dir, const ModelConfig& config, const TrainingResult& result,
-                       const std::string& generations_csv);
+void write_trial_files(const std::filesystem::path& dir, const ModelConfig& config,
+                       const TrainingResult& result, const std::string& generations_csv);
 
 }  // namespace mightysim
