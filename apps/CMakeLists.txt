@@ -7,5 +7,5 @@ add_executable(mightysim
   cmd_stats.cpp
   cmd_study.cpp
 )
-target_link_libraries(mightysim PRIVATE mightysim::lib mightysim::stats fmt::fmt Boost::program_options nlohmann_json::nlohmann_json)
+target_link_libraries(mightysim PRIVATE mightysim::lib mightysim::stats mightysim::reports fmt::fmt Boost::program_options nlohmann_json::nlohmann_json)
 target_compile_definitions(mightysim PRIVATE MIGHTYSIM_VERSION="${PROJECT_VERSION}")

@@ -1,8 +1,50 @@
+#include <fmt/core.h>
+
+#include <boost/program_options.hpp>
+#include <filesystem>
+#include <iostream>
+#include <string>
+
 #include "commands.hpp"
 #include "mightysim/error.hpp"
+#include "mightysim/reports/report.hpp"
 
 namespace mightysim::cli {
 
-int run_report(const Args&) { throw InputError("report: not implemented yet"); }
+int run_report(const Args& args) {
+  namespace po = boost::program_options;
+  po::options_description own("report options");
+  own.add_options()("help,h", "show this help")("dir", po::value<std::string>(),
+                                                "results folder (as the first argument)")(
+      "out", po::value<std::string>(),
+      "report folder (default DIR/report; created, its files replaced)")(
+      "alpha", po::value<double>()->default_value(0.05, "0.05"),
+      "significance level of every test, 0 < alpha < 1");
+  po::positional_options_description positional;
+  positional.add("dir", 1);
+  po::variables_map vm;
+  po::store(po::command_line_parser(args).options(own).positional(positional).run(), vm);
+  po::notify(vm);
+  if (vm.count("help")) {
+    std::cout << "usage: mightysim report DIR [--out DIR/report] [--alpha 0.05]\n"
+                 "Writes report.md, one CSV per table, curves.csv and the SVG figures of a results "
+                 "folder.\n\n"
+              << own;
+    return 0;
+  }
+  if (!vm.count("dir")) throw InputError("a results folder DIR is required: mightysim report DIR");
+  const std::filesystem::path dir = vm["dir"].as<std::string>();
+  const std::filesystem::path out =
+      vm.count("out") ? std::filesystem::path(vm["out"].as<std::string>()) : dir / "report";
+  reports::ReportOptions options;
+  options.alpha = vm["alpha"].as<double>();
+  const reports::ReportOutcome outcome = reports::write_report(dir, out, options);
+  fmt::print("wrote {} files to {} ({} of {} trials complete{})\n", outcome.files.size(),
+             out.string(), outcome.trials_complete, outcome.trials_expected,
+             outcome.trials_complete < outcome.trials_expected
+                 ? "; the skipped ones are named above"
+                 : "");
+  return 0;
+}
 
 }  // namespace mightysim::cli

@@ -20,3 +20,9 @@ target_link_libraries(mightysim_lib PUBLIC Eigen3::Eigen Boost::program_options 
 # GCC 12 reports false "uninitialized" warnings inside its own AVX-512 intrinsics headers when
 # Eigen's packet code is inlined (a known GCC issue); they say nothing about our code.
 set_source_files_properties(src/evaluator.cpp PROPERTIES COMPILE_OPTIONS "-Wno-maybe-uninitialized;-Wno-uninitialized")
+
+# The results-folder reader on its own, so that the reports link it without the simulator.
+add_library(mightysim_results src/results_reader.cpp)
+add_library(mightysim::results ALIAS mightysim_results)
+target_include_directories(mightysim_results PUBLIC include)
+target_link_libraries(mightysim_results PRIVATE fmt::fmt nlohmann_json::nlohmann_json)

@@ -1,1 +1,9 @@
-# Reports (Markdown, CSV, SVG); depends on stats/ and on the results-folder reader of lib/.
+# Reports (Markdown, CSV, SVG); depends on stats/ and on the results-folder reader of lib/
+# (mightysim::results), nothing else of lib/: the reports must not depend on the simulator.
+add_library(mightysim_reports
+  src/plot.cpp
+  src/report.cpp
+)
+add_library(mightysim::reports ALIAS mightysim_reports)
+target_include_directories(mightysim_reports PUBLIC include)
+target_link_libraries(mightysim_reports PUBLIC mightysim::results mightysim::stats PRIVATE fmt::fmt)
