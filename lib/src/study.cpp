@@ -180,26 +180,31 @@ void prepare_results_folder(const fs::path& dir, const Manifest& manifest) {
   std::error_code ec;
   if (fs::exists(dir, ec) && !fs::is_directory(dir, ec))
     throw InputError(fmt::format("{}: exists and is not a directory", dir.string()));
-  if (fs::exists(dir / "manifest.json", ec)) {
-    check_same_study(dir, read_manifest(dir), manifest);
-  } else if (fs::is_directory(dir, ec)) {
-    for (const auto& entry : fs::directory_iterator(dir, ec))
-      if (entry.path().filename() != "locks")
-        throw InputError(
-            fmt::format("{}: exists and holds files ({}) but no manifest.json; give a new or empty "
-                        "folder",
-                        dir.string(), entry.path().filename().string()));
-  }
+  // A folder that holds something else is refused before anything is written to it. Another
+  // process may be creating this study right now (its locks/ and manifest.json.tmp.PID), so
+  // the strict check is repeated under the folder lock.
+  const auto check = [&](bool strict) {
+    if (fs::exists(dir / "manifest.json", ec))
+      return check_same_study(dir, read_manifest(dir), manifest);
+    if (!fs::is_directory(dir, ec)) return;
+    for (const auto& entry : fs::directory_iterator(dir, ec)) {
+      const std::string name = entry.path().filename().string();
+      if (name == "locks" || (!strict && name.rfind("manifest.json.tmp.", 0) == 0)) continue;
+      throw InputError(
+          fmt::format("{}: exists and holds files ({}) but no manifest.json; give a new or empty "
+                      "folder",
+                      dir.string(), name));
+    }
+  };
+  check(false);
   fs::create_directories(dir / "locks", ec);
   if (ec)
     throw InputError(
         fmt::format("{}: cannot create the results folder: {}", dir.string(), ec.message()));
   const FileLock lock = FileLock::acquire_blocking(study_lock_path(dir));
-  // Another process (a shard on the same folder) may have written it since the check above.
-  if (fs::exists(dir / "manifest.json", ec))
-    check_same_study(dir, read_manifest(dir), manifest);
-  else
-    write_manifest(dir, manifest);
+  remove_stale_temporaries(dir);  // a manifest.json.tmp.PID of a killed process
+  check(true);
+  if (!fs::exists(dir / "manifest.json", ec)) write_manifest(dir, manifest);
   for (const auto& c : manifest.conditions) fs::create_directories(dir / "locks" / c.name);
   for (const auto& t : manifest.trials) {
     const int fd = ::open(trial_lock_path(dir, t).c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
