@@ -30,6 +30,10 @@ std::string md(double v) {
 std::string md(const std::optional<double>& v) {
   return v ? md(*v) : std::string("undefined");
 }
+// fmt, not "[" + s + ...: g++ 12 warns falsely (-Wrestrict) on literal + std::string.
+std::string interval(double lo, double hi) {
+  return fmt::format("[{}, {}]", md(lo), md(hi));
+}
 std::string md_bool(const std::optional<bool>& v) {
   return v ? (*v ? "yes" : "no") : std::string("undefined");
 }
@@ -51,7 +55,7 @@ std::string cell(const std::string& s) {
 
 std::string row(const std::vector<std::string>& cells) {
   std::string out = "|";
-  for (const auto& c : cells) out += " " + cell(c) + " |";
+  for (const auto& c : cells) out += fmt::format(" {} |", cell(c));
   return out + "\n";
 }
 
@@ -192,8 +196,7 @@ std::string describe_markdown(const std::vector<std::string>& labels,
   line("median", [](const auto& d) { return md(d.median); });
   line("Q3 (type 7)", [](const auto& d) { return md(d.q3); });
   line("max", [](const auto& d) { return md(d.max); });
-  line("95% CI of the mean (t)",
-       [](const auto& d) { return "[" + md(d.ci_low) + ", " + md(d.ci_high) + "]"; });
+  line("95% CI of the mean (t)", [](const auto& d) { return interval(d.ci_low, d.ci_high); });
   std::vector<std::string> notes;
   for (std::size_t i = 0; i < results.size(); ++i) {
     for (const auto& n : results[i].notes) notes.push_back(labels[i] + ": " + n);
@@ -207,7 +210,10 @@ std::string describe_csv(const std::vector<std::string>& labels,
   for (std::size_t i = 0; i < results.size(); ++i) {
     out += csv_field(labels[i]);
     const Json d = descriptive_json(results[i]);
-    for (const auto& [key, value] : d.items()) out += "," + csv_value(value);
+    for (const auto& [key, value] : d.items()) {
+      out += ',';
+      out += csv_value(value);
+    }
     out += "\n";
   }
   return out;
@@ -350,8 +356,7 @@ std::string compare_markdown(const std::string& label_a, const std::string& labe
     line("median", [](const auto& x) { return md(x.median); });
     line("Q3 (type 7)", [](const auto& x) { return md(x.q3); });
     line("max", [](const auto& x) { return md(x.max); });
-    line("95% CI of the mean (t)",
-         [](const auto& x) { return "[" + md(x.ci_low) + ", " + md(x.ci_high) + "]"; });
+    line("95% CI of the mean (t)", [](const auto& x) { return interval(x.ci_low, x.ci_high); });
     out += "\n";
   }
 
@@ -437,7 +442,7 @@ std::string compare_markdown(const std::string& label_a, const std::string& labe
                    md(bootstrap->level * 100) + "% percentile interval"});
     out += row({std::to_string(bootstrap->resamples), std::to_string(bootstrap->seed),
                 md(bootstrap->observed_difference), md(bootstrap->standard_error),
-                "[" + md(bootstrap->ci_low) + ", " + md(bootstrap->ci_high) + "]"});
+                interval(bootstrap->ci_low, bootstrap->ci_high)});
     notes.insert(notes.end(), bootstrap->notes.begin(), bootstrap->notes.end());
   }
   return out + notes_markdown(notes);

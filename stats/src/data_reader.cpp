@@ -167,11 +167,11 @@ class Reader {
     }
     try {
       values_.push_back(parse_number(content, source_, line_));
-    } catch (const InputError&) {
-      if (values_.empty() && first_content_line_) {
-        first_content_line_ = false;
-        fail(source_, line_,
-             "not a number: " + quoted(content) + " (if this is a CSV header, pass --column NAME)");
+    } catch (const InputError& e) {
+      // A word on the first line is most likely a CSV header: say how to read one.
+      if (values_.empty() && first_content_line_ &&
+          std::string_view(e.what()).find(": not a number: ") != std::string_view::npos) {
+        throw InputError(std::string(e.what()) + " (if this is a CSV header, pass --column NAME)");
       }
       throw;
     }

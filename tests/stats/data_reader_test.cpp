@@ -65,6 +65,7 @@ TEST(DataReader, ErrorsNameFileAndLine) {
   EXPECT_EQ(error_of("1,2\n3,4\n").rfind("f.txt:1: more than one field", 0), 0u);
   EXPECT_EQ(error_of("value\n1\n2\n"),
             "f.txt:1: not a number: 'value' (if this is a CSV header, pass --column NAME)");
+  EXPECT_EQ(error_of("nan\n1\n2\n"), "f.txt:1: NaN is not a valid value: 'nan'");
   EXPECT_EQ(error_of("1\r2\n3\n"),
             "f.txt:1: carriage return inside a line (only LF or CRLF line ends)");
   EXPECT_EQ(error_of(std::string_view("1\n\0\n", 4)), "f.txt:2: NUL byte in the file");
