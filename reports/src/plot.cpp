@@ -123,7 +123,8 @@ Ticks nice_ticks(double lo, double hi, int target) {
   const double raw = (hi - lo) / std::max(target, 1);
   const double mag = std::pow(10.0, std::floor(std::log10(raw)));
   const double norm = raw / mag;
-  const double mult = norm <= 1 ? 1 : norm <= 2 ? 2 : norm <= 5 ? 5 : 10;
+  // The nice step nearest the raw one, so the count stays near the target.
+  const double mult = norm < 1.5 ? 1 : norm < 3 ? 2 : norm < 7 ? 5 : 10;
   t.step = mult * mag;
   const double power = std::floor(std::log10(t.step) + 1e-9);
   t.decimals = power < 0 ? static_cast<int>(-power) : 0;

@@ -557,6 +557,16 @@ ReportOutcome write_report(const fs::path& results_dir, const fs::path& out_dir,
   {
     std::vector<std::vector<double>> means(k);
     for (std::size_t i = 0; i < k; ++i) means[i] = curves[i].mean;
+    std::vector<std::optional<st::SeriesResult>> series(k);
+    for (std::size_t i : with_data)
+      if (means[i].size() >= 2) series[i] = st::analyze_series(means[i]);
+    const auto series_text = [&](std::size_t i) {
+      const auto& s = series[i];
+      const std::string name = md_escape(r.conditions[i].condition.name);
+      if (!s || !s->lag1_autocorrelation) return fmt::format("{}: autocorrelation undefined", name);
+      return fmt::format("{}: lag-1 autocorrelation {}, effective sample size {} of {}", name,
+                         num(s->lag1_autocorrelation, 3), num(s->effective_sample_size, 3), s->n);
+    };
     std::size_t table_no = 2;
     if (with_data.size() < 2)
       md += "Fewer than two conditions have complete trials: there is no pair to compare.\n\n";
@@ -603,17 +613,17 @@ ReportOutcome write_report(const fs::path& results_dir, const fs::path& out_dir,
              csv_num(f.p_one_tail), "");
         frow("F Critical one-tail", num(f.f_critical_one_tail), "", csv_num(f.f_critical_one_tail),
              "");
-        frow("P two-sided (var.test)", num(f.p_two_sided), "", csv_num(f.p_two_sided), "");
         md += ft.text() + "\n";
         std::string f_decision;
         if (f.f && f.p_one_tail && f.f_critical_one_tail) {
           const bool unequal = choice.variances_unequal;
           const char* sign = lower ? (unequal ? "<" : ">=") : (unequal ? ">" : "<=");
           f_decision = fmt::format(
-              "F = {} {} F Critical one-tail = {} ({} tail; one-tail p = {} {} {}): **{} "
-              "variances**",
+              "F = {} {} F Critical one-tail = {} ({} tail; one-tail p = {} {} {}; two-sided "
+              "p = {}): **{} variances**",
               num(f.f), sign, num(f.f_critical_one_tail), lower ? "lower" : "upper",
-              num(f.p_one_tail), unequal ? "<" : ">=", alpha_text, unequal ? "unequal" : "equal");
+              num(f.p_one_tail), unequal ? "<" : ">=", alpha_text, num(f.p_two_sided),
+              unequal ? "unequal" : "equal");
         } else {
           f_decision = "**" + choice.reason + "**";
         }
@@ -693,6 +703,8 @@ ReportOutcome write_report(const fs::path& results_dir, const fs::path& out_dir,
           csv.rows.push_back({"Paper rule", "Chosen test",
                               paper_welch ? "Unequal Variances" : "Equal Variances", ""});
         }
+        md += fmt::format("Independence (see the warning below): {}; {}.\n\n", series_text(a),
+                          series_text(b));
         writer.write(csv_name, csv);
       }
     }
@@ -710,7 +722,7 @@ ReportOutcome write_report(const fs::path& results_dir, const fs::path& out_dir,
           csv.rows.push_back({name, fmt::format("{}", means[i].size()), "", ""});
           continue;
         }
-        const st::SeriesResult s = st::analyze_series(means[i]);
+        const st::SeriesResult s = *series[i];
         if (s.lag1_autocorrelation) max_r1 = std::max(max_r1, *s.lag1_autocorrelation);
         if (s.effective_sample_size) min_neff = std::min(min_neff, *s.effective_sample_size);
         at.rows.push_back({md_escape(name), fmt::format("{}", s.n), num(s.lag1_autocorrelation, 4),
@@ -721,9 +733,8 @@ ReportOutcome write_report(const fs::path& results_dir, const fs::path& out_dir,
       md += "**Warning: the points of a mean curve are not independent observations.** ";
       if (max_r1 > -2) {
         md += fmt::format(
-            "Consecutive generations of a gbest curve are nearly equal (lag-1 autocorrelation up "
-            "to {}), so the {} points "
-            "are worth only about {} independent ones (AR(1) effective sample size, smallest of "
+            "The lag-1 autocorrelation of the mean curves reaches {}, so their {} points are "
+            "worth only about {} independent ones (AR(1) effective sample size, the smallest over "
             "the conditions). The "
             "tests above assume independent observations; their df and p-values overstate the "
             "evidence, and with enough "
