@@ -110,11 +110,27 @@ ModelConfig build_model_config(const po::variables_map& vm, const OptionSources&
   return config;
 }
 
+namespace {
+
+// Canonical values use %.17g (0.80000000000000004); help shows the shortest round-trip form.
+std::string readable(const std::string& canonical) {
+  std::istringstream in(canonical);
+  std::string token, out;
+  while (in >> token) {
+    char* end = nullptr;
+    const double v = std::strtod(token.c_str(), &end);
+    out += (out.empty() ? "" : " ") + (end && *end == '\0' ? fmt::format("{}", v) : token);
+  }
+  return out;
+}
+
+}  // namespace
+
 std::string describe_parameters(const std::vector<Parameter>& table, const ModelConfig& defaults) {
   std::string out;
   for (const auto& p : table) {
     std::string value;
-    for (const auto& v : p.get(defaults)) value += (value.empty() ? "" : "; ") + v;
+    for (const auto& v : p.get(defaults)) value += (value.empty() ? "" : "; ") + readable(v);
     out +=
         fmt::format("  --{:<24} default {}{}\n", p.key, value, p.repeatable ? " (repeatable)" : "");
     out += fmt::format("  {:<26} {}; range {}{}\n", "", p.help, p.range,

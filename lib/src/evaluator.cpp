@@ -462,6 +462,19 @@ void Evaluator::evaluate(std::span<const double> positions, std::span<EpisodeRes
   state_->run<false>(positions, results, nullptr);
 }
 
+SensorReading sense_at(const ModelConfig& config, const Pose& pose) {
+  detail::KernelState state(config);
+  state.reserve(1);
+  state.load(0, 0, std::vector<double>(state.shape.weight_count(), 0.0));
+  state.x[0][0] = pose.x;
+  state.y[0][0] = pose.y;
+  state.heading[0][0] = pose.heading;
+  state.heading_vector(0);
+  state.sense(0);
+  const auto* in = &state.in[0];
+  return {in[detail::kLeftWhisker][0], in[detail::kRightWhisker][0], in[detail::kIr][0]};
+}
+
 EpisodeResult Evaluator::evaluate_one(std::span<const double> weights,
                                       std::vector<PathPoint>* path) {
   EpisodeResult result;

@@ -1,1 +1,18 @@
+add_executable(engine_tests
+  fitness_test.cpp
+  kinematics_test.cpp
+  network_test.cpp
+  pso_test.cpp
+  reference_model_test.cpp
+  training_test.cpp
+)
+target_link_libraries(engine_tests PRIVATE mightysim::lib GTest::gtest_main)
+gtest_discover_tests(engine_tests DISCOVERY_TIMEOUT 60)
 
+# The train and evaluate commands, end to end through the real binary.
+add_executable(engine_cli_tests cli_test.cpp)
+target_link_libraries(engine_cli_tests PRIVATE GTest::gtest_main)
+target_compile_definitions(engine_cli_tests PRIVATE MIGHTYSIM_BIN="$<TARGET_FILE:mightysim>"
+                                                   MIGHTYSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(engine_cli_tests mightysim)
+gtest_discover_tests(engine_cli_tests DISCOVERY_TIMEOUT 60)

@@ -31,6 +31,13 @@ struct PathPoint {
   Phase phase = Phase::coverage;
 };
 
+// The sensor values the network sees at a pose (+1 touching / inside, -1 otherwise), computed
+// by the kernel's own code; for tests and for explaining behaviour.
+struct SensorReading {
+  double left_whisker = -1, right_whisker = -1, ir = -1;
+};
+SensorReading sense_at(const ModelConfig& config, const Pose& pose);
+
 namespace detail {
 struct KernelState;
 }
