@@ -345,11 +345,10 @@ std::string world_figure_svg(const WorldFigure& fig) {
   const std::size_t k = std::max<std::size_t>(fig.panels.size(), 1);
   const std::size_t cols = std::min<std::size_t>(k, 3);
   const std::size_t rows = (k + cols - 1) / cols;
-  double world_w = 100, world_h = 100;
-  if (!fig.panels.empty())
-    world_w = fig.panels[0].world.width, world_h = fig.panels[0].world.height;
-  const double scale = fig.panel_width / world_w;
-  const double pw = fig.panel_width, ph = world_h * scale;
+  // Every panel is panel_width wide; the row height fits the tallest world.
+  double aspect = fig.panels.empty() ? 1.0 : 0.0;
+  for (const auto& p : fig.panels) aspect = std::max(aspect, p.world.height / p.world.width);
+  const double pw = fig.panel_width, ph = pw * aspect;
   const double pad_left = 40, pad_top = 46, pad_bottom = 30, pad_right = 18;
   const double cell_w = pad_left + pw + pad_right, cell_h = pad_top + ph + pad_bottom;
   const double title_h = 40;

@@ -9,6 +9,7 @@
 #include <fstream>
 #include <map>
 #include <optional>
+#include <regex>
 #include <set>
 #include <system_error>
 
@@ -290,6 +291,13 @@ ReportOutcome write_report(const fs::path& results_dir, const fs::path& out_dir,
   fs::create_directories(out_dir, ec);
   if (!fs::is_directory(out_dir))
     throw InputError(fmt::format("{}: cannot create the report folder", out_dir.string()));
+  // A previous report of a study with other conditions left pair tables that this one does not
+  // rewrite; remove them so the folder holds exactly this report.
+  for (const auto& e : fs::directory_iterator(out_dir)) {
+    static const std::regex pair_table(R"(table[0-9]+_.+_vs_.+\.csv)");
+    if (e.is_regular_file() && std::regex_match(e.path().filename().string(), pair_table))
+      fs::remove(e.path(), ec);
+  }
   Writer writer(out_dir, outcome);
 
   const auto& m = r.manifest;

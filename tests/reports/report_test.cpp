@@ -356,7 +356,9 @@ TEST_F(RealStudy, Figure7DrawsEachConditionsBestPathInBothPhases) {
 
 TEST_F(RealStudy, RerunningGivesIdenticalFiles) {
   TempDir again;
+  write_text(again.path() / "table9_x_vs_y.csv", "stale pair table of an earlier report\n");
   write_report(results(), again.path(), quiet());
+  EXPECT_FALSE(fs::exists(again.path() / "table9_x_vs_y.csv"));
   const auto a = report_files(report()), b = report_files(again.path());
   ASSERT_EQ(a.size(), b.size());
   for (const auto& [name, text] : a) EXPECT_EQ(text, b.at(name)) << name;
