@@ -52,7 +52,9 @@ void BM_GenerationLibm(benchmark::State& state) {
 
 // Args: delay, particles.
 BENCHMARK(BM_Generation)->ArgsProduct({{0, 1, 2}, {10}})->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_Generation)->ArgsProduct({{0}, {1, 8, 16}})->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Generation)->ArgsProduct({{0}, {1, 8, 16, 40}})->Unit(benchmark::kMillisecond);
+// 40 = a group of 4 trials of 10 particles batched by train_group, as the study runner does.
+BENCHMARK(BM_Generation)->ArgsProduct({{1, 2}, {40}})->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_GenerationLibm)->ArgsProduct({{0}, {10}})->Unit(benchmark::kMillisecond);
 
 BENCHMARK_MAIN();

@@ -75,6 +75,19 @@ inline double mul_add(double a, double b, double c) {
 #endif
 }
 
+// sum += a * b, in index order. The vector mode fuses the multiply-add where the target has FMA;
+// libm mode rounds twice, exactly as the listing's plain loop.
+inline void accumulate(Lane& sum, const Lane& a, const Lane& b, MathMode math) {
+  if (math == MathMode::libm) {
+    sum += a * b;
+    return;
+  }
+  double* s = sum.data();
+  const double* pa = a.data();
+  const double* pb = b.data();
+  for (int k = 0; k < kLanes; ++k) s[k] = mul_add(pa[k], pb[k], s[k]);
+}
+
 // The logistic function 1 / (1 + exp(-x)) of 8 lanes without libm: exp(t) = 2^n exp(r) with
 // n = round(t / ln 2) and |r| <= ln(2)/2, where exp(r) is its Taylor polynomial of degree 13
 // (truncation error below 1e-17 relative). t is clamped to [-700, 700] so that 2^n stays a
@@ -262,14 +275,14 @@ struct KernelState {
     const MathMode math = config.numerics.math;
     for (int h = 0; h < hidden; ++h) {
       Lane sum = wi[h] * lane_in[0];
-      for (int i = 1; i < inputs; ++i) sum += wi[i * hidden + h] * lane_in[i];
+      for (int i = 1; i < inputs; ++i) accumulate(sum, wi[i * hidden + h], lane_in[i], math);
       hidden_act[h] = sigmoid(sum, math);
     }
     Lane out0 = wo[0] * hidden_act[0];
     Lane out1 = wo[1] * hidden_act[0];
     for (int h = 1; h < hidden; ++h) {
-      out0 += wo[h * 2] * hidden_act[h];
-      out1 += wo[h * 2 + 1] * hidden_act[h];
+      accumulate(out0, wo[h * 2], hidden_act[h], math);
+      accumulate(out1, wo[h * 2 + 1], hidden_act[h], math);
     }
     out0 = sigmoid(out0, math);
     out1 = sigmoid(out1, math);
