@@ -474,7 +474,6 @@ StudyOutcome run_trials(const fs::path& dir, const Manifest& manifest, const Run
   if (error) std::rethrow_exception(error);
   if (options.on_progress) options.on_progress(snapshot());
 
-  outcome.cancelled = options.cancel && options.cancel->load();
   std::sort(walls.begin(), walls.end());
   for (const auto& [index, seconds] : walls)
     outcome.trial_wall_seconds.emplace_back(trial_key(manifest.trials[index]), seconds);
@@ -483,6 +482,8 @@ StudyOutcome run_trials(const fs::path& dir, const Manifest& manifest, const Run
     if (options.shard.contains(i) && !trial_complete(dir, t.condition, t.run))
       outcome.missing.push_back(trial_key(t));
   }
+  // A stop signal that came after the last trial finished changes nothing.
+  outcome.cancelled = options.cancel && options.cancel->load() && !outcome.missing.empty();
   return outcome;
 }
 

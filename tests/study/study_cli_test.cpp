@@ -140,6 +140,17 @@ std::vector<nlohmann::json> provenance(const fs::path& dir) {
   return lines;
 }
 
+// Removes the scratch folders when the suite ends.
+class ScratchCleanup : public ::testing::Environment {
+ public:
+  void TearDown() override {
+    std::error_code ec;
+    fs::remove_all(fs::temp_directory_path() / fmt::format("mightysim_study_cli_{}", ::getpid()),
+                   ec);
+  }
+};
+const auto* const kCleanup = ::testing::AddGlobalTestEnvironment(new ScratchCleanup);
+
 // The reference: one uninterrupted single-threaded run of the tiny study.
 const fs::path& reference() {
   static const fs::path dir = [] {
