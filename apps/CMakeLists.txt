@@ -5,6 +5,7 @@ add_executable(mightysim
   cmd_evaluate.cpp
   cmd_report.cpp
   cmd_stats.cpp
+  stats_output.cpp
   cmd_study.cpp
 )
 target_link_libraries(mightysim PRIVATE mightysim::lib mightysim::stats mightysim::reports fmt::fmt Boost::program_options nlohmann_json::nlohmann_json)
