@@ -12,6 +12,7 @@
 #include "cli_common.hpp"
 #include "mightysim/error.hpp"
 #include "mightysim/parameters.hpp"
+#include "mightysim/reports/report.hpp"
 #include "mightysim/study.hpp"
 
 namespace mightysim::cli {
@@ -40,13 +41,12 @@ void install_stop_handlers() {
   ::sigaction(SIGTERM, &action, nullptr);
 }
 
-// ---- REPORT STEP: the single call site of the report issue's step. ----
-// Called once all trials of the study are complete, unless --no-report. It does nothing until
-// reports/ provides the function; then call it here, e.g. reports::write_report(dir, dir /
-// "report").
-void maybe_write_report(const fs::path& dir, bool no_report) {
+// The report step: once all trials of the study are complete, unless --no-report.
+void maybe_write_report(const fs::path& dir, bool no_report, bool quiet) {
   if (no_report) return;
-  (void)dir;
+  const reports::ReportOutcome outcome = reports::write_report(dir, dir / "report", {});
+  if (!quiet) fmt::print("report: {}\n", (dir / "report" / "report.md").string());
+  (void)outcome;
 }
 
 std::string duration_text(double seconds) {
@@ -296,7 +296,7 @@ int run_study(const Args& args) {
         outcome.missing.size(), shard.text(), list, dir.string());
     return 3;
   }
-  if (complete == total) maybe_write_report(dir, no_report);
+  if (complete == total) maybe_write_report(dir, no_report, quiet);
   if (!quiet)
     fmt::print(
         "{}: shard {}: {} trials run now, {} were complete, {} finished by another process; {} of "

@@ -155,6 +155,8 @@ struct KernelState {
   std::vector<Lane> w_ih;                         // [block][input][hidden]
   std::vector<Lane> w_ho;                         // [block][hidden][output]
   std::vector<Lane> x, y, heading, cos_h, sin_h;  // [block]
+  std::vector<Lane> charged;                      // [block] 1 where the charger test holds, else 0
+  std::vector<Lane> mark_x, mark_y;               // [block] the point a move marks cells at
   std::vector<Lane> hidden_act;                   // scratch, [hidden]
 
   // Per-slot scalar state.
@@ -182,7 +184,8 @@ struct KernelState {
     in.assign(static_cast<std::size_t>(blocks) * inputs, Lane::Zero());
     w_ih.assign(static_cast<std::size_t>(blocks) * inputs * hidden, Lane::Zero());
     w_ho.assign(static_cast<std::size_t>(blocks) * hidden * NetworkShape::kOutputs, Lane::Zero());
-    for (auto* v : {&x, &y, &heading, &cos_h, &sin_h}) v->assign(blocks, Lane::Zero());
+    for (auto* v : {&x, &y, &heading, &cos_h, &sin_h, &charged, &mark_x, &mark_y})
+      v->assign(blocks, Lane::Zero());
     const std::size_t slots = static_cast<std::size_t>(blocks) * kLanes;
     particle.assign(slots, -1);
     phase.assign(slots, Phase::coverage);
@@ -201,7 +204,7 @@ struct KernelState {
       w_ho[static_cast<std::size_t>(b) * n_ho + j][k] = weights[n_ih + j];
     Lane* lane_in = &in[static_cast<std::size_t>(b) * inputs];
     for (int i = 0; i < inputs; ++i) lane_in[i][k] = 0;  // delay lines start at 0
-    lane_in[kBattery][k] = 1;                            // text: battery "high" in coverage
+    lane_in[kBattery][k] = battery_level(Phase::coverage);
     if (shape.bias) lane_in[inputs - 1][k] = 1;
     const Pose& start = config.world.start;
     x[b][k] = start.x;
@@ -213,6 +216,46 @@ struct KernelState {
     result[slot] = EpisodeResult{};
     std::fill_n(visited.begin() + static_cast<std::ptrdiff_t>(slot) * words_per_lane,
                 words_per_lane, 0);
+  }
+
+  // Battery input of a phase: text "high" (+1) in coverage, "low" (-1) seeking the charger.
+  double battery_level(Phase p) const {
+    const double high = config.network.battery_input == BatteryInput::text ? 1.0 : -1.0;
+    return p == Phase::coverage ? high : -high;
+  }
+
+  // An angle brought back into [0, 2 pi) by the configured rule.
+  double wrap_angle(double a) const {
+    const double two_pi = 2 * config.robot.pi;
+    if (config.robot.heading_wrap == HeadingWrap::reflect) {
+      if (a < 0) a = two_pi - a;  // the listing's reflection
+      if (a > two_pi) a -= two_pi;
+      return a;
+    }
+    a -= two_pi * std::floor(a / two_pi);
+    return a >= two_pi ? a - two_pi : a;
+  }
+
+  // Sensors before the first step: computed at the start pose, or all off (listing).
+  void initial_sensors(int b) {
+    heading_vector(b);
+    if (config.robot.initial_sensors == InitialSensors::computed) {
+      const double* px = x[b].data();
+      const double* py = y[b].data();
+      for (int k = 0; k < kLanes; ++k) {
+        charged[b][k] = config.world.charger.contains(px[k], py[k]) ? 1.0 : 0.0;
+        if (config.world.charger_test == ChargerTest::region)
+          for (const Rect& o : config.world.obstacles)
+            if (o.contains(px[k], py[k])) charged[b][k] = 0.0;
+      }
+      sense(b);
+      return;
+    }
+    Lane* lane_in = &in[static_cast<std::size_t>(b) * inputs];
+    lane_in[kLeftWhisker] = Lane::Constant(-1);
+    lane_in[kRightWhisker] = Lane::Constant(-1);
+    charged[b] = Lane::Zero();
+    lane_in[kIr] = Lane::Constant(config.network.ir_input == IrInput::zero ? 0.0 : -1.0);
   }
 
   // cos and sin of the block's headings.
@@ -227,7 +270,8 @@ struct KernelState {
     }
   }
 
-  // Whiskers and IR of a block at its current pose (heading vector already computed).
+  // Whiskers and IR input of a block at its current pose (heading vector and charger flag
+  // already computed).
   void sense(int b) {
     const double* c = cos_h[b].data();
     const double* s = sin_h[b].data();
@@ -236,20 +280,49 @@ struct KernelState {
     const double length = config.robot.whisker_length;
     Lane* lane_in = &in[static_cast<std::size_t>(b) * inputs];
     double left_x[kLanes], left_y[kLanes], right_x[kLanes], right_y[kLanes];
-    // The robot's own left is counter-clockwise: heading + angle, one rotation of the heading.
-    for (int k = 0; k < kLanes; ++k) {
-      left_x[k] = px[k] + length * (c[k] * cos_whisker - s[k] * sin_whisker);
-      left_y[k] = py[k] + length * (s[k] * cos_whisker + c[k] * sin_whisker);
-      right_x[k] = px[k] + length * (c[k] * cos_whisker + s[k] * sin_whisker);
-      right_y[k] = py[k] + length * (s[k] * cos_whisker - c[k] * sin_whisker);
+    if (config.robot.whiskers == WhiskerSides::text) {
+      // The robot's own left is counter-clockwise: heading + angle, one rotation of the heading.
+      for (int k = 0; k < kLanes; ++k) {
+        left_x[k] = px[k] + length * (c[k] * cos_whisker - s[k] * sin_whisker);
+        left_y[k] = py[k] + length * (s[k] * cos_whisker + c[k] * sin_whisker);
+        right_x[k] = px[k] + length * (c[k] * cos_whisker + s[k] * sin_whisker);
+        right_y[k] = py[k] + length * (s[k] * cos_whisker - c[k] * sin_whisker);
+      }
+    } else {
+      // Listing: the fourth input ("lsw") looks at heading - angle, the fifth at heading +
+      // angle, each angle wrapped by the heading rule and taken through cos and sin itself.
+      const double angle = config.robot.whisker_angle;
+      for (int k = 0; k < kLanes; ++k) {
+        const double first = wrap_angle(heading[b][k] - angle);
+        const double second = wrap_angle(heading[b][k] + angle);
+        left_x[k] = px[k] + length * cosine(first);
+        left_y[k] = py[k] + length * sine(first);
+        right_x[k] = px[k] + length * cosine(second);
+        right_y[k] = py[k] + length * sine(second);
+      }
     }
     touching(left_x, left_y, lane_in[kLeftWhisker].data());
     touching(right_x, right_y, lane_in[kRightWhisker].data());
-    const double cx0 = config.world.charger.x0, cx1 = config.world.charger.x1;
-    const double cy0 = config.world.charger.y0, cy1 = config.world.charger.y1;
     double* ir = lane_in[kIr].data();
-    for (int k = 0; k < kLanes; ++k)
-      ir[k] = (px[k] >= cx0 && px[k] <= cx1 && py[k] >= cy0 && py[k] <= cy1) ? 1.0 : -1.0;
+    const double* flag = charged[b].data();
+    if (config.network.ir_input == IrInput::zero) {
+      for (int k = 0; k < kLanes; ++k) ir[k] = 0.0;
+    } else {
+      for (int k = 0; k < kLanes; ++k) ir[k] = flag[k] > 0.0 ? 1.0 : -1.0;
+    }
+  }
+
+  double cosine(double a) const {
+    if (config.numerics.math == MathMode::libm) return std::cos(a);
+    Lane v = Lane::Constant(a), sn, cs;
+    sincos_vector(v, sn, cs);
+    return cs[0];
+  }
+  double sine(double a) const {
+    if (config.numerics.math == MathMode::libm) return std::sin(a);
+    Lane v = Lane::Constant(a), sn, cs;
+    sincos_vector(v, sn, cs);
+    return sn[0];
   }
 
   // +1 where a whisker point is outside the world (strictly) or inside an obstacle (closed).
@@ -287,9 +360,16 @@ struct KernelState {
     out0 = sigmoid(out0, math);
     out1 = sigmoid(out1, math);
     // Delay lines hold the sigmoid outputs, most recent first.
-    for (int d = shape.delay - 1; d >= 1; --d) {
-      lane_in[kFirstDelaySlot + 2 * d] = lane_in[kFirstDelaySlot + 2 * (d - 1)];
-      lane_in[kFirstDelaySlot + 2 * d + 1] = lane_in[kFirstDelaySlot + 2 * (d - 1) + 1];
+    if (config.network.delay_lines == DelayLines::text) {
+      for (int d = shape.delay - 1; d >= 1; --d) {
+        lane_in[kFirstDelaySlot + 2 * d] = lane_in[kFirstDelaySlot + 2 * (d - 1)];
+        lane_in[kFirstDelaySlot + 2 * d + 1] = lane_in[kFirstDelaySlot + 2 * (d - 1) + 1];
+      }
+    } else {
+      // The listing's bpann::ffd shift, index j*i instead of (i-1)*outputs + j.
+      for (int i = shape.delay; i > 1; --i)
+        for (int j = 0; j < NetworkShape::kOutputs; ++j)
+          lane_in[kFirstDelaySlot + j * i] = lane_in[kFirstDelaySlot + j * (i - 1)];
     }
     if (shape.delay > 0) {
       lane_in[kFirstDelaySlot] = out0;
@@ -300,14 +380,19 @@ struct KernelState {
     const Lane left = 2.0 * out0 - 1.0;
     const Lane right = 2.0 * out1 - 1.0;
     Lane h = heading[b] + (right - left) / config.robot.wheelbase;
-    h = h - kTwoPi * (h * (1.0 / kTwoPi)).floor();
+    const double two_pi = 2 * config.robot.pi;
     double dist[kLanes];
+    if (config.robot.heading_wrap == HeadingWrap::wrap) {
+      h = h - two_pi * (h * (1.0 / two_pi)).floor();
+      for (int k = 0; k < kLanes; ++k) h[k] = h[k] >= two_pi ? h[k] - two_pi : h[k];
+    } else {
+      for (int k = 0; k < kLanes; ++k) h[k] = wrap_angle(h[k]);
+    }
+    const bool faster = config.robot.reverse == ReverseRule::faster;
     for (int k = 0; k < kLanes; ++k) {
-      if (h[k] >= kTwoPi) h[k] -= kTwoPi;
       const double l = left[k], r = right[k];
-      dist[k] = (l > 0.0 && r > 0.0)   ? (l < r ? l : r)
-                : (l < 0.0 && r < 0.0) ? (l > r ? l : r)
-                                       : 0.0;
+      const double back = faster ? (l < r ? l : r) : (l > r ? l : r);
+      dist[k] = (l > 0.0 && r > 0.0) ? (l < r ? l : r) : (l < 0.0 && r < 0.0) ? back : 0.0;
     }
     heading[b] = h;
     heading_vector(b);
@@ -323,6 +408,15 @@ struct KernelState {
       nx[k] = tx < 0.0 ? 0.0 : (tx > width ? width : tx);
       ny[k] = ty < 0.0 ? 0.0 : (ty > height ? height : ty);
     }
+    // The proposed point, before any obstacle: the listing marks cells and finds its region here.
+    double* mx = mark_x[b].data();
+    double* my = mark_y[b].data();
+    bool in_obstacle[kLanes];
+    for (int k = 0; k < kLanes; ++k) {
+      mx[k] = nx[k];
+      my[k] = ny[k];
+      in_obstacle[k] = false;
+    }
     // An obstacle clamps each coordinate to the side the current position lies on (listing).
     for (const Rect& o : w.obstacles) {
       const double x0 = o.x0, x1 = o.x1, y0 = o.y0, y1 = o.y1;
@@ -335,7 +429,20 @@ struct KernelState {
         cy = py[k] >= y1 ? y1 : cy;
         nx[k] = inside ? cx : nx[k];
         ny[k] = inside ? cy : ny[k];
+        in_obstacle[k] = in_obstacle[k] || inside;
       }
+    }
+    const Rect& ch = w.charger;
+    const double cx0 = ch.x0, cx1 = ch.x1, cy0 = ch.y0, cy1 = ch.y1;
+    double* flag = charged[b].data();
+    if (w.charger_test == ChargerTest::centre) {
+      for (int k = 0; k < kLanes; ++k)
+        flag[k] = (nx[k] >= cx0 && nx[k] <= cx1 && ny[k] >= cy0 && ny[k] <= cy1) ? 1.0 : 0.0;
+    } else {
+      for (int k = 0; k < kLanes; ++k)
+        flag[k] = (!in_obstacle[k] && mx[k] >= cx0 && mx[k] <= cx1 && my[k] >= cy0 && my[k] <= cy1)
+                      ? 1.0
+                      : 0.0;
     }
     double* dx = lane_in[kDx].data();
     double* dy = lane_in[kDy].data();
@@ -383,22 +490,27 @@ struct KernelState {
     EpisodeResult& r = result[slot];
     const FitnessConfig& f = config.fitness;
     if (phase[slot] == Phase::coverage) {
-      mark_coverage(slot, x[b][k], y[b][k]);
+      if (config.world.coverage_point == CoveragePoint::after_move)
+        mark_coverage(slot, x[b][k], y[b][k]);
+      else
+        mark_coverage(slot, mark_x[b][k], mark_y[b][k]);
       const int j = step[slot]++;
-      const bool reached = r.cells >= target;
+      const bool reached = config.fitness.coverage_test == CoverageTest::at_least
+                               ? r.cells >= target
+                               : r.cells == target;
       if (!reached && step[slot] < f.coverage_steps) return false;
       if (reached) r.coverage_bonus = f.coverage_steps - j;
       r.steps_coverage = j + 1;
       if (f.charge_steps == 0) return true;
       phase[slot] = Phase::charge;
       step[slot] = 0;
-      in[static_cast<std::size_t>(b) * inputs + kBattery][k] = -1;  // text: battery "low"
+      in[static_cast<std::size_t>(b) * inputs + kBattery][k] = battery_level(Phase::charge);
       return false;
     }
     const int j = step[slot]++;
-    const bool charged = in[static_cast<std::size_t>(b) * inputs + kIr][k] > 0;
-    if (!charged && step[slot] < f.charge_steps) return false;
-    if (charged) r.charge_bonus = f.charge_steps - j;
+    const bool arrived = charged[b][k] > 0;
+    if (!arrived && step[slot] < f.charge_steps) return false;
+    if (arrived) r.charge_bonus = f.charge_steps - j;
     r.steps_charge = j + 1;
     return true;
   }
@@ -420,7 +532,8 @@ struct KernelState {
     copy_lanes(in, inputs);
     copy_lanes(w_ih, inputs * hidden);
     copy_lanes(w_ho, hidden * NetworkShape::kOutputs);
-    for (auto* v : {&x, &y, &heading, &cos_h, &sin_h}) (*v)[bt][kt] = (*v)[bf][kf];
+    for (auto* v : {&x, &y, &heading, &cos_h, &sin_h, &charged, &mark_x, &mark_y})
+      (*v)[bt][kt] = (*v)[bf][kf];
     particle[to] = particle[from];
     phase[to] = phase[from];
     step[to] = step[from];
@@ -438,10 +551,7 @@ struct KernelState {
       throw std::invalid_argument("Evaluator: positions size does not match");
     reserve(count);
     for (int p = 0; p < count; ++p) load(p, p, positions.subspan(p * dim, dim));
-    for (int b = 0; b < blocks; ++b) {  // sensors at the start pose, before the first step
-      heading_vector(b);
-      sense(b);
-    }
+    for (int b = 0; b < blocks; ++b) initial_sensors(b);
     int active = count;
     if (config.fitness.coverage_steps <= 0) active = 0;
     while (active > 0) {
@@ -482,8 +592,7 @@ SensorReading sense_at(const ModelConfig& config, const Pose& pose) {
   state.x[0][0] = pose.x;
   state.y[0][0] = pose.y;
   state.heading[0][0] = pose.heading;
-  state.heading_vector(0);
-  state.sense(0);
+  state.initial_sensors(0);
   const auto* in = &state.in[0];
   return {in[detail::kLeftWhisker][0], in[detail::kRightWhisker][0], in[detail::kIr][0]};
 }

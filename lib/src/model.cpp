@@ -75,6 +75,8 @@ void ModelConfig::validate() const {
               robot.whisker_angle <= std::numbers::pi,
           "robot.whisker_angle", robot.whisker_angle, "must be in [0, pi]");
 
+  require(std::isfinite(robot.pi) && robot.pi > 3 && robot.pi < 3.2, "robot.pi", robot.pi,
+          "must be in (3, 3.2)");
   require(network.hidden >= 1 && network.hidden <= 4096, "network.hidden", network.hidden,
           "must be in [1, 4096]");
   require(network.delay >= 0 && network.delay <= 64, "network.delay", network.delay,

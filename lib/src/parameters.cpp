@@ -126,6 +126,30 @@ Parameter count_parameter(std::string key, T ModelConfig::*section, int T::*fiel
   return p;
 }
 
+// An option whose value is one of a few names.
+template <class Section, class Enum>
+Parameter choice_parameter(std::string key, Section ModelConfig::*section, Enum Section::*field,
+                           std::vector<std::pair<std::string, Enum>> names, std::string help) {
+  std::string range;
+  for (const auto& n : names) range += (range.empty() ? "" : " | ") + n.first;
+  Parameter p{key, "", range, std::move(help)};
+  p.get = [section, field, names](const ModelConfig& c) {
+    for (const auto& n : names)
+      if (n.second == c.*section.*field) return std::vector{n.first};
+    return std::vector<std::string>{"?"};
+  };
+  p.set = [key, section, field, names, range](ModelConfig& c, const std::vector<std::string>& v) {
+    const std::string text = one(key, v);
+    for (const auto& n : names)
+      if (n.first == text) {
+        c.*section.*field = n.second;
+        return;
+      }
+    throw InputError(fmt::format("{} = '{}': must be one of {}", key, text, range));
+  };
+  return p;
+}
+
 std::vector<Parameter> build_parameters() {
   std::vector<Parameter> table;
   using M = ModelConfig;

@@ -370,52 +370,84 @@ StudyOutcome run_trials(const fs::path& dir, const Manifest& manifest, const Run
   std::vector<std::pair<std::size_t, double>> walls;
   std::exception_ptr error;
 
-  const auto run_one = [&](std::size_t index) {
-    const ManifestTrial& t = manifest.trials[index];
-    const std::size_t c = condition_index(t.condition);
-    if (trial_complete(dir, t.condition, t.run)) {  // finished by another process meanwhile
-      std::lock_guard guard(mutex);
-      ++outcome.completed_by_other;
-      ++complete;
-      return;
+  // Runs trials of one condition together: train_group steps their swarms in lockstep so their
+  // particles fill the kernel's SIMD blocks. Each trial's files are identical to a solo run.
+  const auto run_group = [&](const std::vector<std::size_t>& indices) {
+    std::vector<std::size_t> group;
+    for (const std::size_t index : indices) {
+      const ManifestTrial& t = manifest.trials[index];
+      if (trial_complete(dir, t.condition, t.run)) {  // finished by another process meanwhile
+        std::lock_guard guard(mutex);
+        ++outcome.completed_by_other;
+        ++complete;
+        continue;
+      }
+      // We hold the trial's lock, so anything here is debris of a killed run: start clean.
+      const fs::path trial = trial_directory(dir, t.condition, t.run);
+      fs::remove_all(trial);
+      fs::create_directories(trial);
+      group.push_back(index);
     }
-    const fs::path trial = trial_directory(dir, t.condition, t.run);
-    // We hold the trial's lock, so anything here is debris of a killed run: start clean.
-    fs::remove_all(trial);
-    fs::create_directories(trial);
+    if (group.empty()) return;
+    const std::size_t c = condition_index(manifest.trials[group[0]].condition);
     const auto t0 = Clock::now();
-    std::string csv = generations_csv_header();
-    const TrainingResult result = train(
-        configs[c], t.seed,
-        [&](const GenerationLog& log) {
-          csv += generations_csv_line(log);
-          ++generations_done;
-          std::lock_guard guard(mutex);
-          if (!best[c] || log.gbest_fitness > *best[c]) best[c] = log.gbest_fitness;
-        },
-        &stop);
-    write_trial_files(trial, configs[c], result, csv);
-    const double seconds = std::chrono::duration<double>(Clock::now() - t0).count();
-    ++complete;
-    std::lock_guard guard(mutex);
-    walls.emplace_back(index, seconds);
+    std::vector<std::string> csv(group.size(), generations_csv_header());
+    std::vector<TrialSpec> specs;
+    for (std::size_t g = 0; g < group.size(); ++g)
+      specs.push_back({manifest.trials[group[g]].seed, [&, g](const GenerationLog& log) {
+                         csv[g] += generations_csv_line(log);
+                         ++generations_done;
+                         std::lock_guard guard(mutex);
+                         if (!best[c] || log.gbest_fitness > *best[c]) best[c] = log.gbest_fitness;
+                       }});
+    const std::vector<TrainingResult> results = train_group(configs[c], specs, &stop);
+    // A group's trials finish together; the wall time is shared out evenly among them.
+    const double seconds = std::chrono::duration<double>(Clock::now() - t0).count() / group.size();
+    for (std::size_t g = 0; g < group.size(); ++g) {
+      const ManifestTrial& t = manifest.trials[group[g]];
+      write_trial_files(trial_directory(dir, t.condition, t.run), configs[c], results[g], csv[g]);
+      ++complete;
+      std::lock_guard guard(mutex);
+      walls.emplace_back(group[g], seconds);
+    }
   };
+  const auto run_one = [&](std::size_t index) { run_group({index}); };
+  const std::size_t group_size = static_cast<std::size_t>(std::max(1, options.group_size));
 
   const int threads =
       std::max(1, std::min<int>(options.threads, std::max<std::size_t>(todo.size(), 1)));
   std::latch first_pass_done(threads);
   const auto worker = [&] {
     try {
-      // First pass: every trial nobody else holds.
-      for (std::size_t i; !stop && (i = next++) < todo.size();) {
-        std::optional<FileLock> lock =
-            FileLock::try_acquire(trial_lock_path(dir, manifest.trials[todo[i]]));
-        if (!lock) {
+      // First pass: every trial nobody else holds, taken up to group_size at a time from
+      // one condition (todo is in manifest order, so a condition's trials are contiguous).
+      while (!stop) {
+        std::vector<std::size_t> group;
+        std::vector<FileLock> locks;
+        {
           std::lock_guard guard(mutex);
-          deferred.push_back(todo[i]);
+          while (group.size() < group_size && next < todo.size()) {
+            const std::size_t index = todo[next];
+            if (!group.empty() &&
+                manifest.trials[index].condition != manifest.trials[group[0]].condition)
+              break;
+            ++next;
+            std::optional<FileLock> lock =
+                FileLock::try_acquire(trial_lock_path(dir, manifest.trials[index]));
+            if (!lock) {
+              deferred.push_back(index);
+              continue;
+            }
+            locks.push_back(std::move(*lock));
+            group.push_back(index);
+          }
+        }
+        if (group.empty()) {
+          std::lock_guard guard(mutex);
+          if (next >= todo.size()) break;
           continue;
         }
-        run_one(todo[i]);
+        run_group(group);
       }
     } catch (const Cancelled&) {
     } catch (...) {

@@ -99,12 +99,16 @@ std::vector<std::string> operator+(std::vector<std::string> a, const std::vector
   return a;
 }
 
-// Every file of a results folder but provenance.jsonl, by relative path.
+// Every file of a results folder but provenance.jsonl and the report (whose provenance lines
+// differ by design; the report tests compare reports), by relative path.
 std::map<std::string, std::string> tree(const fs::path& dir) {
   std::map<std::string, std::string> files;
-  for (const auto& e : fs::recursive_directory_iterator(dir))
-    if (e.is_regular_file() && e.path().filename() != "provenance.jsonl")
-      files[fs::relative(e.path(), dir).string()] = slurp(e.path());
+  for (const auto& e : fs::recursive_directory_iterator(dir)) {
+    const std::string name = fs::relative(e.path(), dir).string();
+    if (e.is_regular_file() && e.path().filename() != "provenance.jsonl" &&
+        name.rfind("report/", 0) != 0)
+      files[name] = slurp(e.path());
+  }
   return files;
 }
 

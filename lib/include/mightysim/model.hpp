@@ -21,14 +21,34 @@ struct Pose {
   friend bool operator==(const Pose&, const Pose&) = default;
 };
 
+// Listing behaviours, each a named option (docs/model.md, "Differences from the listing").
+enum class CoveragePoint { after_move, before_clamp };  // where cells are marked
+enum class ChargerTest {
+  centre,
+  region
+};  // region: the listing's pre-clamp region, obstacles overriding
+enum class HeadingWrap { wrap, reflect };  // reflect: the listing's `heading = 2*PI - heading`
+enum class WhiskerSides {
+  text,
+  listing
+};  // listing: 4th input at heading - angle, angles wrapped too
+enum class ReverseRule { slower, faster };  // both wheels negative: smaller or larger magnitude
+enum class InitialSensors { computed, off };
+enum class DelayLines { text, listing };    // listing: the d2 shift bug drops out0(t-2)
+enum class BatteryInput { text, listing };  // listing: -1 in coverage, +1 when seeking the charger
+enum class IrInput { ir, zero };            // listing: the sixth input is never assigned (0)
+enum class CoverageTest { at_least, exactly };
+
 struct WorldConfig {
   double width = 100;   // > 0, world units (text: 100 x 100)
   double height = 100;  // > 0
   double cell = 5;      // coverage cell side, > 0 (text: 400 cells of 5 x 5)
   // Obstacles (listing: [-1,40]x[30,40] and [45,55]x[65,101]; the text shows them in Figure 7).
   std::vector<Rect> obstacles = {{-1, 30, 40, 40}, {45, 65, 55, 101}};
-  Rect charger = {0, 0, 20, 20};  // listing: [0,20]^2
-  Pose start = {10, 10, 0};       // listing: StartAt(10,10), heading 0
+  Rect charger = {0, 0, 20, 20};                             // listing: [0,20]^2
+  Pose start = {10, 10, 0};                                  // listing: StartAt(10,10), heading 0
+  CoveragePoint coverage_point = CoveragePoint::after_move;  // listing: before_clamp
+  ChargerTest charger_test = ChargerTest::centre;            // listing: region
 
   int columns() const;  // coverage columns: ceil(width / cell)
   int rows() const;     // coverage rows: ceil(height / cell)
@@ -39,12 +59,20 @@ struct RobotConfig {
   double wheelbase = 3;             // > 0; heading change = (right - left) / wheelbase (listing)
   double whisker_length = 4;        // >= 0, distance of the whisker test points (listing: 4)
   double whisker_angle = 0.698132;  // radians from the heading, in [0, pi] (listing: 0.698132)
+  double pi = 3.141592653589793;    // the value of pi in heading arithmetic (listing: 3.14159265)
+  HeadingWrap heading_wrap = HeadingWrap::wrap;               // listing: reflect
+  WhiskerSides whiskers = WhiskerSides::text;                 // listing: listing
+  ReverseRule reverse = ReverseRule::slower;                  // listing: faster
+  InitialSensors initial_sensors = InitialSensors::computed;  // listing: off
 };
 
 struct NetworkConfig {
   int hidden = 14;    // hidden units, >= 1 (text: 6x14x2)
   int delay = 0;      // output delay lines, >= 0 (text: 0, 1 or 2)
   bool bias = false;  // append a constant input 1 (text and listing: no bias)
+  DelayLines delay_lines = DelayLines::text;        // listing: listing
+  BatteryInput battery_input = BatteryInput::text;  // listing: listing
+  IrInput ir_input = IrInput::ir;                   // listing: zero
 };
 
 // How the kernel computes exp, sin and cos. `vector` is the fast default (SIMD polynomials,
@@ -69,7 +97,8 @@ struct FitnessConfig {
   std::string function = "two_phase";  // the fitness function's name
   int coverage_steps = 5000;           // phase 1 step budget, >= 1 (text: 5000)
   int charge_steps = 5000;             // phase 2 step budget, >= 0 (text: 5000)
-  int coverage_target = 0;             // cells that end phase 1 (>=); 0 = all cells (text: 400)
+  int coverage_target = 0;  // cells that end phase 1; 0 = all cells (text: 400; listing: 100)
+  CoverageTest coverage_test = CoverageTest::at_least;  // listing: exactly (Hits == 100)
 };
 
 struct ModelConfig {

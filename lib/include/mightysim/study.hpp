@@ -129,6 +129,9 @@ struct StudyProgress {
 
 struct RunOptions {
   int threads = 1;
+  // Trials of one condition a worker trains together in one lockstep batch (train_group):
+  // 4 x 10 particles fill five 8-lane blocks. A speed choice only: results do not depend on it.
+  int group_size = 4;
   ShardSpec shard;
   const std::atomic<bool>* cancel = nullptr;  // raised by a signal handler: stop cleanly
   std::function<void(const StudyProgress&)> on_progress;  // called from the calling thread
