@@ -3,6 +3,7 @@
 #include <fmt/core.h>
 
 #include "mightysim/error.hpp"
+#include "mightysim/study.hpp"
 
 namespace mightysim::cli {
 
@@ -26,7 +27,15 @@ ModelConfig parse_model_command(const Args& args, po::options_description& own,
         {a.key, po::variable_value(std::vector<std::string>{vm[a.name].as<std::string>()}, false)});
     sources.from_command_line.insert(a.key);
   }
-  if (vm.count("config")) parse_config_file(vm["config"].as<std::string>(), model, vm, sources);
+  if (vm.count("config")) {
+    // A study file serves single runs too: its [study] section is read and ignored here.
+    po::options_description file_options;
+    file_options.add(model);
+    po::options_description study("study options (ignored by this command)");
+    add_study_options(study);
+    file_options.add(study);
+    parse_config_file(vm["config"].as<std::string>(), file_options, vm, sources);
+  }
   return build_model_config(vm, sources);
 }
 

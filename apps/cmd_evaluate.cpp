@@ -42,7 +42,9 @@ int run_evaluate(const Args& args) {
         "(hidden {}, delay {}, bias {})",
         weights_path, from_file.hidden, from_file.delay, from_file.bias, config.network.hidden,
         config.network.delay, config.network.bias));
-  config.network = from_file;
+  config.network.hidden = from_file.hidden;
+  config.network.delay = from_file.delay;
+  config.network.bias = from_file.bias;
   config.validate();
   Evaluator evaluator(config);
   std::vector<PathPoint> path;

@@ -272,6 +272,55 @@ std::vector<Parameter> build_parameters() {
   table.push_back(count_parameter(
       "fitness.coverage_target", &M::fitness, &FitnessConfig::coverage_target, "[0, cells]",
       "cells that end phase 1 (a >= test); 0 = all cells (text: 400; listing: 100)"));
+  // The listing's behaviours where they differ from the text (configs/listing.ini sets them all).
+  table.push_back(choice_parameter(
+      "world.coverage_point", &M::world, &WorldConfig::coverage_point,
+      {{"after_move", CoveragePoint::after_move}, {"before_clamp", CoveragePoint::before_clamp}},
+      "where a move marks cells: the position after it (text) or the proposed point "
+      "before the obstacle clamp, so cells inside obstacles count (listing)"));
+  table.push_back(choice_parameter(
+      "world.charger_test", &M::world, &WorldConfig::charger_test,
+      {{"centre", ChargerTest::centre}, {"region", ChargerTest::region}},
+      "IR flag and charger arrival: centre inside the charger (text) or the listing's "
+      "region of the pre-clamp point, an obstacle overriding the charger (listing)"));
+  table.push_back(
+      real_parameter("robot.pi", &M::robot, &RobotConfig::pi, "", "(3, 3.2)",
+                     "pi in heading arithmetic (text: double precision; listing: 3.14159265)"));
+  table.push_back(choice_parameter(
+      "robot.heading_wrap", &M::robot, &RobotConfig::heading_wrap,
+      {{"wrap", HeadingWrap::wrap}, {"reflect", HeadingWrap::reflect}},
+      "keep the heading in [0, 2pi) (text) or the listing's 'heading = 2*PI - heading' "
+      "for negative headings (listing: reflect)"));
+  table.push_back(
+      choice_parameter("robot.whiskers", &M::robot, &RobotConfig::whiskers,
+                       {{"text", WhiskerSides::text}, {"listing", WhiskerSides::listing}},
+                       "text: the 4th input is the whisker at heading + angle (the robot's left); "
+                       "listing: at heading - angle, each whisker angle wrapped like the heading"));
+  table.push_back(choice_parameter(
+      "robot.reverse", &M::robot, &RobotConfig::reverse,
+      {{"slower", ReverseRule::slower}, {"faster", ReverseRule::faster}},
+      "both wheels negative: reverse by the smaller magnitude (text) or the larger (listing)"));
+  table.push_back(choice_parameter(
+      "robot.initial_sensors", &M::robot, &RobotConfig::initial_sensors,
+      {{"computed", InitialSensors::computed}, {"off", InitialSensors::off}},
+      "sensors before the first step: computed at the start pose (text) or all off (listing)"));
+  table.push_back(
+      choice_parameter("network.delay_lines", &M::network, &NetworkConfig::delay_lines,
+                       {{"text", DelayLines::text}, {"listing", DelayLines::listing}},
+                       "delay slots hold both outputs of each delay (text), or the listing's shift "
+                       "(index j*i): for d2 out0(t-2) is lost and one slot stays 0"));
+  table.push_back(choice_parameter(
+      "network.battery_input", &M::network, &NetworkConfig::battery_input,
+      {{"text", BatteryInput::text}, {"listing", BatteryInput::listing}},
+      "battery input +1 in coverage, -1 seeking the charger (text) or the reverse (listing)"));
+  table.push_back(
+      choice_parameter("network.ir_input", &M::network, &NetworkConfig::ir_input,
+                       {{"ir", IrInput::ir}, {"zero", IrInput::zero}},
+                       "sixth input: the IR flag +-1 (text) or 0, never assigned (listing)"));
+  table.push_back(
+      choice_parameter("fitness.coverage_test", &M::fitness, &FitnessConfig::coverage_test,
+                       {{"at_least", CoverageTest::at_least}, {"exactly", CoverageTest::exactly}},
+                       "phase 1 ends when cells >= target (text) or cells == target (listing)"));
   std::sort(table.begin(), table.end(),
             [](const Parameter& a, const Parameter& b) { return a.key < b.key; });
   return table;
