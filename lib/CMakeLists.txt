@@ -13,6 +13,13 @@ add_library(mightysim_lib
   src/study_merge.cpp
   src/training.cpp
   src/trial_files.cpp
+  src/fitness/registry.cpp
+  src/fitness/two_phase.cpp
+  src/fitness/coverage_only.cpp
+  src/fitness/charge_only.cpp
+  src/fitness/weighted.cpp
+  src/fitness/battery.cpp
+  src/fitness/robust.cpp
 )
 add_library(mightysim::lib ALIAS mightysim_lib)
 target_include_directories(mightysim_lib PUBLIC include)

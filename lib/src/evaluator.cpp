@@ -7,6 +7,9 @@
 // remaining ones fill as few blocks as possible.
 #include "mightysim/evaluator.hpp"
 
+#include "mightysim/fitness.hpp"
+#include "mightysim/rng.hpp"
+
 #include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
@@ -141,7 +144,21 @@ inline Lane sigmoid(const Lane& x, MathMode math) {
 // Input slots of the network (NetworkShape order).
 enum Input : int { kBattery = 0, kDx, kDy, kLeftWhisker, kRightWhisker, kIr, kFirstDelaySlot };
 
-struct KernelState {
+// The noise of one robust episode as a function of the step: every lane that runs the episode
+// reads the same numbers at the same step, which makes them common random numbers.
+struct NoiseTable {
+  std::vector<double> dx, dy, motor_left, motor_right;
+  std::vector<std::uint8_t> flip_left, flip_right;
+  int length() const { return static_cast<int>(dx.size()); }
+};
+
+// How one evaluation starts: its pose and, for robust episodes, its noise.
+struct EpisodeSetup {
+  Pose start;
+  const NoiseTable* noise = nullptr;
+};
+
+struct KernelState final : CoverageCells {
   // Model constants.
   ModelConfig config;
   NetworkShape shape;
@@ -160,11 +177,18 @@ struct KernelState {
   std::vector<Lane> hidden_act;                   // scratch, [hidden]
 
   // Per-slot scalar state.
-  std::vector<int> particle;  // which result this slot writes
-  std::vector<Phase> phase;
-  std::vector<int> step;  // 0-based step within the current phase
-  std::vector<EpisodeResult> result;
-  std::vector<std::uint64_t> visited;  // [slot][word] coverage bitmap
+  std::vector<int> particle;             // which result this slot writes
+  std::vector<const NoiseTable*> noise;  // robust episodes only
+  std::vector<int> tick;                 // moves made in this evaluation
+  std::vector<std::uint64_t> visited;    // [slot][word] coverage bitmap
+  std::unique_ptr<EpisodeTask> task;     // the fitness function's bookkeeping
+  bool noisy = false;                    // some slot of this run has a noise table
+
+  // The robust wrapper's settings (fitness.function = robust).
+  bool robust = false;
+  int episodes = 1, max_moves = 0;
+  bool random_start = true;
+  double start_low = 0, start_high = 0, sensor_sd = 0, flip_p = 0, motor_sd = 0;
 
   explicit KernelState(const ModelConfig& model)
       : config(model), shape(NetworkShape::from(model.network)) {
@@ -177,6 +201,114 @@ struct KernelState {
     cos_whisker = std::cos(model.robot.whisker_angle);
     sin_whisker = std::sin(model.robot.whisker_angle);
     hidden_act.resize(hidden);
+    const FitnessFunction* f = find_fitness_function(model.fitness.function);
+    if (f && !f->make_task) {  // a wrapper (robust): the per-lane task is its base's
+      ModelConfig base = model;
+      base.fitness.function = fitness_text(model, "base");
+      f = find_fitness_function(base.fitness.function);
+    }
+    if (!f || !f->make_task)
+      throw std::invalid_argument("Evaluator: no task for " + model.fitness.function);
+    task = f->make_task(model);
+    if (model.fitness.function == "robust") {
+      robust = true;
+      episodes = static_cast<int>(fitness_real(model, "episodes"));
+      random_start = fitness_bool(model, "random_start");
+      start_low = fitness_real(model, "start_low");
+      start_high = fitness_real(model, "start_high");
+      sensor_sd = fitness_real(model, "sensor_noise");
+      flip_p = fitness_real(model, "whisker_flip");
+      motor_sd = fitness_real(model, "motor_noise");
+      max_moves = fitness_text(model, "base") == "battery"
+                      ? static_cast<int>(fitness_real(model, "horizon"))
+                      : model.fitness.coverage_steps + model.fitness.charge_steps;
+    }
+  }
+
+  // Episode k of the episodes keyed `key`: a start pose and the noise of every step, drawn from
+  // xoshiro256** seeded with splitmix64(key ^ splitmix64(k + 1)). Draw order: the start x, y
+  // (redrawn while inside an obstacle) and heading, then per step dx, dy noise, the two flip
+  // tests and the two motor noises. Gaussians by Box-Muller: sqrt(-2 ln(1 - u1)) cos(2 pi u2).
+  void draw_episode(std::uint64_t key, int k, EpisodeSetup& setup, NoiseTable& table) const {
+    Rng rng(splitmix64(key ^ splitmix64(static_cast<std::uint64_t>(k) + 1)));
+    const auto gauss = [&rng](double sd) {
+      const double u1 = 1.0 - rng.uniform01(), u2 = rng.uniform01();
+      return sd * std::sqrt(-2.0 * std::log(u1)) * std::cos(kTwoPi * u2);
+    };
+    setup.start = config.world.start;
+    if (random_start) {
+      for (int attempt = 0;; ++attempt) {
+        setup.start.x = rng.uniform(start_low, start_high);
+        setup.start.y = rng.uniform(start_low, start_high);
+        bool blocked = false;
+        for (const Rect& o : config.world.obstacles)
+          blocked = blocked || o.contains(setup.start.x, setup.start.y);
+        if (!blocked) break;
+        if (attempt > 10000)
+          throw std::runtime_error("robust: the start box lies inside obstacles");
+      }
+      setup.start.heading = rng.uniform(0.0, kTwoPi);
+    }
+    const std::size_t n = static_cast<std::size_t>(max_moves);
+    for (auto* v : {&table.dx, &table.dy, &table.motor_left, &table.motor_right}) v->resize(n);
+    table.flip_left.resize(n);
+    table.flip_right.resize(n);
+    for (std::size_t t = 0; t < n; ++t) {
+      table.dx[t] = gauss(sensor_sd);
+      table.dy[t] = gauss(sensor_sd);
+      table.flip_left[t] = rng.uniform01() < flip_p;
+      table.flip_right[t] = rng.uniform01() < flip_p;
+      table.motor_left[t] = gauss(motor_sd);
+      table.motor_right[t] = gauss(motor_sd);
+    }
+    setup.noise = &table;
+  }
+
+  // K episodes per row; rows sharing a key share episodes (common random numbers). Fitness and
+  // components are means over the episodes; cells, bonuses and steps are totals.
+  template <bool kRecord>
+  void run_robust(std::span<const double> positions, std::span<EpisodeResult> results,
+                  std::vector<PathPoint>* path, std::span<const std::uint64_t> keys) {
+    const std::size_t count = results.size();
+    std::vector<std::uint64_t> distinct;
+    for (std::size_t p = 0; p < count; ++p) {
+      const std::uint64_t key = keys.empty() ? 0 : keys[p];
+      if (std::find(distinct.begin(), distinct.end(), key) == distinct.end())
+        distinct.push_back(key);
+    }
+    std::vector<EpisodeResult> sum(count), one(count);
+    std::vector<NoiseTable> tables(distinct.size());
+    std::vector<EpisodeSetup> by_key(distinct.size()), setups(count);
+    for (int k = 0; k < episodes; ++k) {
+      for (std::size_t d = 0; d < distinct.size(); ++d)
+        draw_episode(distinct[d], k, by_key[d], tables[d]);
+      for (std::size_t p = 0; p < count; ++p) {
+        const std::uint64_t key = keys.empty() ? 0 : keys[p];
+        setups[p] = by_key[std::find(distinct.begin(), distinct.end(), key) - distinct.begin()];
+      }
+      if (kRecord && k == 0)
+        run<true>(positions, one, path, setups);
+      else
+        run<false>(positions, one, nullptr, setups);
+      for (std::size_t p = 0; p < count; ++p) {
+        EpisodeResult& s = sum[p];
+        const EpisodeResult& r = one[p];
+        s.fitness += r.fitness;
+        s.coverage += r.coverage;
+        s.charge += r.charge;
+        s.cells += r.cells;
+        s.coverage_bonus += r.coverage_bonus;
+        s.charge_bonus += r.charge_bonus;
+        s.steps_coverage += r.steps_coverage;
+        s.steps_charge += r.steps_charge;
+      }
+    }
+    for (std::size_t p = 0; p < count; ++p) {
+      results[p] = sum[p];
+      results[p].fitness /= episodes;
+      results[p].coverage /= episodes;
+      results[p].charge /= episodes;
+    }
   }
 
   void reserve(int count) {
@@ -188,14 +320,14 @@ struct KernelState {
       v->assign(blocks, Lane::Zero());
     const std::size_t slots = static_cast<std::size_t>(blocks) * kLanes;
     particle.assign(slots, -1);
-    phase.assign(slots, Phase::coverage);
-    step.assign(slots, 0);
-    result.assign(slots, EpisodeResult{});
+    noise.assign(slots, nullptr);
+    tick.assign(slots, 0);
     visited.assign(slots * words_per_lane, 0);
+    task->resize(static_cast<int>(slots));
   }
 
   // Loads a network into a slot and resets everything an evaluation starts from.
-  void load(int slot, int which, std::span<const double> weights) {
+  void load(int slot, int which, std::span<const double> weights, const EpisodeSetup& setup) {
     const int b = slot / kLanes, k = slot % kLanes;
     const int n_ih = inputs * hidden;
     for (int j = 0; j < n_ih; ++j) w_ih[static_cast<std::size_t>(b) * n_ih + j][k] = weights[j];
@@ -204,24 +336,17 @@ struct KernelState {
       w_ho[static_cast<std::size_t>(b) * n_ho + j][k] = weights[n_ih + j];
     Lane* lane_in = &in[static_cast<std::size_t>(b) * inputs];
     for (int i = 0; i < inputs; ++i) lane_in[i][k] = 0;  // delay lines start at 0
-    lane_in[kBattery][k] = battery_level(Phase::coverage);
     if (shape.bias) lane_in[inputs - 1][k] = 1;
-    const Pose& start = config.world.start;
-    x[b][k] = start.x;
-    y[b][k] = start.y;
-    heading[b][k] = start.heading;
+    x[b][k] = setup.start.x;
+    y[b][k] = setup.start.y;
+    heading[b][k] = setup.start.heading;
     particle[slot] = which;
-    phase[slot] = Phase::coverage;
-    step[slot] = 0;
-    result[slot] = EpisodeResult{};
+    noise[slot] = setup.noise;
+    tick[slot] = 0;
+    task->start(slot);
+    lane_in[kBattery][k] = task->battery_input(slot);
     std::fill_n(visited.begin() + static_cast<std::ptrdiff_t>(slot) * words_per_lane,
                 words_per_lane, 0);
-  }
-
-  // Battery input of a phase: text "high" (+1) in coverage, "low" (-1) seeking the charger.
-  double battery_level(Phase p) const {
-    const double high = config.network.battery_input == BatteryInput::text ? 1.0 : -1.0;
-    return p == Phase::coverage ? high : -high;
   }
 
   // An angle brought back into [0, 2 pi) by the configured rule.
@@ -377,8 +502,9 @@ struct KernelState {
     }
 
     // Kinematics (text): turn first, then move by the slower wheel when both wheels agree.
-    const Lane left = 2.0 * out0 - 1.0;
-    const Lane right = 2.0 * out1 - 1.0;
+    Lane left = 2.0 * out0 - 1.0;
+    Lane right = 2.0 * out1 - 1.0;
+    if (noisy) apply_motor_noise(b, left, right);
     Lane h = heading[b] + (right - left) / config.robot.wheelbase;
     const double two_pi = 2 * config.robot.pi;
     double dist[kLanes];
@@ -453,6 +579,39 @@ struct KernelState {
       py[k] = ny[k];
     }
     sense(b);
+    if (noisy) apply_sensor_noise(b);
+  }
+
+  // The noise of the lane's current step, or null (no table, or a finished lane's stale copy).
+  const NoiseTable* noise_of(int slot, int& t) const {
+    const NoiseTable* table = noise[slot];
+    if (!table || table->length() == 0) return nullptr;
+    t = std::min(tick[slot], table->length() - 1);
+    return table;
+  }
+
+  void apply_motor_noise(int b, Lane& left, Lane& right) const {
+    for (int k = 0; k < kLanes; ++k) {
+      int t = 0;
+      const NoiseTable* table = noise_of(b * kLanes + k, t);
+      if (!table) continue;
+      left[k] = std::clamp(left[k] + table->motor_left[t], -1.0, 1.0);
+      right[k] = std::clamp(right[k] + table->motor_right[t], -1.0, 1.0);
+    }
+  }
+
+  // dx, dy noise and whisker flips act on what the network sees, not on the robot.
+  void apply_sensor_noise(int b) {
+    Lane* lane_in = &in[static_cast<std::size_t>(b) * inputs];
+    for (int k = 0; k < kLanes; ++k) {
+      int t = 0;
+      const NoiseTable* table = noise_of(b * kLanes + k, t);
+      if (!table) continue;
+      lane_in[kDx][k] += table->dx[t];
+      lane_in[kDy][k] += table->dy[t];
+      if (table->flip_left[t]) lane_in[kLeftWhisker][k] = -lane_in[kLeftWhisker][k];
+      if (table->flip_right[t]) lane_in[kRightWhisker][k] = -lane_in[kRightWhisker][k];
+    }
   }
 
   // Column (or row) range whose closed interval [i*cell, (i+1)*cell] contains v.
@@ -466,59 +625,54 @@ struct KernelState {
     if (i + 1 < count && v == (i + 1) * cell) last = i + 1;
   }
 
-  void mark_coverage(int slot, double px, double py) {
+  int mark(int slot, double px, double py) override {
     int c0, c1, r0, r1;
     const double cell = config.world.cell;
     cell_range(px, cell, columns, c0, c1);
     cell_range(py, cell, rows, r0, r1);
     std::uint64_t* bits = &visited[static_cast<std::size_t>(slot) * words_per_lane];
-    int& cells = result[slot].cells;
+    int added = 0;
     for (int r = r0; r <= r1; ++r)
       for (int c = c0; c <= c1; ++c) {
         const int index = r * columns + c;
         const std::uint64_t mask = std::uint64_t{1} << (index & 63);
         if (!(bits[index >> 6] & mask)) {
           bits[index >> 6] |= mask;
-          ++cells;
+          ++added;
         }
       }
+    return added;
   }
 
-  // Phase bookkeeping after a move; returns true when the evaluation is over.
+  void clear(int slot) override {
+    std::fill_n(visited.begin() + static_cast<std::ptrdiff_t>(slot) * words_per_lane,
+                words_per_lane, 0);
+  }
+
+  // The fitness task's bookkeeping after a move; returns true when the evaluation is over.
   bool after_move(int slot) {
     const int b = slot / kLanes, k = slot % kLanes;
-    EpisodeResult& r = result[slot];
-    const FitnessConfig& f = config.fitness;
-    if (phase[slot] == Phase::coverage) {
-      if (config.world.coverage_point == CoveragePoint::after_move)
-        mark_coverage(slot, x[b][k], y[b][k]);
-      else
-        mark_coverage(slot, mark_x[b][k], mark_y[b][k]);
-      const int j = step[slot]++;
-      const bool reached = config.fitness.coverage_test == CoverageTest::at_least
-                               ? r.cells >= target
-                               : r.cells == target;
-      if (!reached && step[slot] < f.coverage_steps) return false;
-      if (reached) r.coverage_bonus = f.coverage_steps - j;
-      r.steps_coverage = j + 1;
-      if (f.charge_steps == 0) return true;
-      phase[slot] = Phase::charge;
-      step[slot] = 0;
-      in[static_cast<std::size_t>(b) * inputs + kBattery][k] = battery_level(Phase::charge);
-      return false;
+    MoveInfo move;
+    move.x = x[b][k];
+    move.y = y[b][k];
+    const bool before_clamp = config.world.coverage_point == CoveragePoint::before_clamp;
+    move.mark_x = before_clamp ? mark_x[b][k] : move.x;
+    move.mark_y = before_clamp ? mark_y[b][k] : move.y;
+    const Lane* lane_in = &in[static_cast<std::size_t>(b) * inputs];
+    move.dx = lane_in[kDx][k];
+    move.dy = lane_in[kDy][k];
+    if (noise[slot]) {  // the task sees the true move, not the noisy input
+      int t = 0;
+      if (const NoiseTable* table = noise_of(slot, t)) {
+        move.dx -= table->dx[t];
+        move.dy -= table->dy[t];
+      }
     }
-    const int j = step[slot]++;
-    const bool arrived = charged[b][k] > 0;
-    if (!arrived && step[slot] < f.charge_steps) return false;
-    if (arrived) r.charge_bonus = f.charge_steps - j;
-    r.steps_charge = j + 1;
-    return true;
-  }
-
-  void finish(EpisodeResult& r) const {
-    r.coverage = r.cells + r.coverage_bonus;
-    r.charge = r.charge_bonus;
-    r.fitness = r.coverage + r.charge;
+    move.charged = charged[b][k] > 0;
+    ++tick[slot];
+    const bool done = task->after_move(slot, move, *this);
+    in[static_cast<std::size_t>(b) * inputs + kBattery][k] = task->battery_input(slot);
+    return done;
   }
 
   // Moves slot `from` into slot `to` (both state and weights).
@@ -535,36 +689,39 @@ struct KernelState {
     for (auto* v : {&x, &y, &heading, &cos_h, &sin_h, &charged, &mark_x, &mark_y})
       (*v)[bt][kt] = (*v)[bf][kf];
     particle[to] = particle[from];
-    phase[to] = phase[from];
-    step[to] = step[from];
-    result[to] = result[from];
+    noise[to] = noise[from];
+    tick[to] = tick[from];
+    task->move_slot(from, to);
     std::copy_n(visited.begin() + static_cast<std::ptrdiff_t>(from) * words_per_lane,
                 words_per_lane, visited.begin() + static_cast<std::ptrdiff_t>(to) * words_per_lane);
   }
 
+  // Evaluates every row of `positions`; setups[p] gives row p's start (default: world.start).
   template <bool kRecord>
   void run(std::span<const double> positions, std::span<EpisodeResult> results,
-           std::vector<PathPoint>* path) {
+           std::vector<PathPoint>* path, std::span<const EpisodeSetup> setups = {}) {
     const int count = static_cast<int>(results.size());
     const std::size_t dim = static_cast<std::size_t>(shape.weight_count());
     if (positions.size() != count * dim)
       throw std::invalid_argument("Evaluator: positions size does not match");
     reserve(count);
-    for (int p = 0; p < count; ++p) load(p, p, positions.subspan(p * dim, dim));
+    const EpisodeSetup plain{config.world.start, nullptr};
+    noisy = false;
+    for (int p = 0; p < count; ++p) {
+      const EpisodeSetup& setup = setups.empty() ? plain : setups[p];
+      noisy = noisy || setup.noise != nullptr;
+      load(p, p, positions.subspan(p * dim, dim), setup);
+    }
     for (int b = 0; b < blocks; ++b) initial_sensors(b);
     int active = count;
-    if (config.fitness.coverage_steps <= 0) active = 0;
     while (active > 0) {
       const int active_blocks = (active + kLanes - 1) / kLanes;
       for (int b = 0; b < active_blocks; ++b) step_block(b);
       for (int slot = active - 1; slot >= 0; --slot) {
-        if constexpr (kRecord) {
-          const Phase recorded = phase[slot];
-          path->push_back({x[0][0], y[0][0], recorded});
-        }
-        if (!after_move(slot)) continue;
-        finish(result[slot]);
-        results[particle[slot]] = result[slot];
+        const bool done = after_move(slot);
+        if constexpr (kRecord) path->push_back({x[0][0], y[0][0], task->phase(0)});
+        if (!done) continue;
+        results[particle[slot]] = task->result(slot);
         --active;
         if (slot != active) move_slot(active, slot);
       }
@@ -581,14 +738,18 @@ Evaluator::~Evaluator() = default;
 Evaluator::Evaluator(Evaluator&&) noexcept = default;
 Evaluator& Evaluator::operator=(Evaluator&&) noexcept = default;
 
-void Evaluator::evaluate(std::span<const double> positions, std::span<EpisodeResult> results) {
-  state_->run<false>(positions, results, nullptr);
+void Evaluator::evaluate(std::span<const double> positions, std::span<EpisodeResult> results,
+                         std::span<const std::uint64_t> episode_keys) {
+  if (!state_->robust)
+    state_->run<false>(positions, results, nullptr);
+  else
+    state_->run_robust<false>(positions, results, nullptr, episode_keys);
 }
 
 SensorReading sense_at(const ModelConfig& config, const Pose& pose) {
   detail::KernelState state(config);
   state.reserve(1);
-  state.load(0, 0, std::vector<double>(state.shape.weight_count(), 0.0));
+  state.load(0, 0, std::vector<double>(state.shape.weight_count(), 0.0), {pose, nullptr});
   state.x[0][0] = pose.x;
   state.y[0][0] = pose.y;
   state.heading[0][0] = pose.heading;
@@ -597,13 +758,21 @@ SensorReading sense_at(const ModelConfig& config, const Pose& pose) {
   return {in[detail::kLeftWhisker][0], in[detail::kRightWhisker][0], in[detail::kIr][0]};
 }
 
-EpisodeResult Evaluator::evaluate_one(std::span<const double> weights,
-                                      std::vector<PathPoint>* path) {
+EpisodeResult Evaluator::evaluate_one(std::span<const double> weights, std::vector<PathPoint>* path,
+                                      std::uint64_t episode_key) {
   EpisodeResult result;
-  if (path)
-    state_->run<true>(weights, std::span(&result, 1), path);
-  else
-    state_->run<false>(weights, std::span(&result, 1), nullptr);
+  const std::span<EpisodeResult> one(&result, 1);
+  if (state_->robust) {
+    const std::uint64_t keys[1] = {episode_key};
+    if (path)
+      state_->run_robust<true>(weights, one, path, keys);
+    else
+      state_->run_robust<false>(weights, one, nullptr, keys);
+  } else if (path) {
+    state_->run<true>(weights, one, path);
+  } else {
+    state_->run<false>(weights, one, nullptr);
+  }
   return result;
 }
 

@@ -6,6 +6,7 @@
 #include <numbers>
 
 #include "mightysim/error.hpp"
+#include "mightysim/fitness.hpp"
 
 namespace mightysim {
 
@@ -94,9 +95,13 @@ void ModelConfig::validate() const {
   require(std::isfinite(pso.vmax) && pso.vmax >= 0, "pso.vmax", pso.vmax,
           "must be >= 0 (0 = no clamp)");
 
-  if (fitness.function != "two_phase")
-    throw InputError(fmt::format("fitness.function = {}: unknown function (known: two_phase)",
-                                 fitness.function));
+  const FitnessFunction* function = find_fitness_function(fitness.function);
+  if (!function) {
+    std::string known;
+    for (const auto& f : fitness_functions()) known += (known.empty() ? "" : ", ") + f.name;
+    throw InputError(fmt::format("fitness.function = {}: unknown function (known: {})",
+                                 fitness.function, known));
+  }
   require(fitness.coverage_steps >= 1 && fitness.coverage_steps <= 100000000,
           "fitness.coverage_steps", fitness.coverage_steps, "must be in [1, 1e8]");
   require(fitness.charge_steps >= 0 && fitness.charge_steps <= 100000000, "fitness.charge_steps",

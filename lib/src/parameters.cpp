@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "mightysim/error.hpp"
+#include "mightysim/fitness.hpp"
 
 namespace mightysim {
 
@@ -321,6 +322,38 @@ std::vector<Parameter> build_parameters() {
       choice_parameter("fitness.coverage_test", &M::fitness, &FitnessConfig::coverage_test,
                        {{"at_least", CoverageTest::at_least}, {"exactly", CoverageTest::exactly}},
                        "phase 1 ends when cells >= target (text) or cells == target (listing)"));
+  // Each fitness function's own keys, from the registry.
+  for (const auto& function : fitness_functions())
+    for (const auto& fp : function.parameters) {
+      const std::string key = "fitness." + fp.name;
+      Parameter p{key, "", fp.range, fmt::format("{} ({})", fp.help, function.name)};
+      const std::string name = fp.name;
+      const FitnessParameterKind kind = fp.kind;
+      // Canonical text whether the value was given or is the default (reals as %.17g).
+      p.get = [key, name, kind](const M& c) {
+        const std::string text = fitness_text(c, name);
+        return std::vector{kind == FitnessParameterKind::real ? format_real(parse_real(key, text))
+                                                              : text};
+      };
+      p.set = [key, name, kind](M& c, const std::vector<std::string>& v) {
+        const std::string text = one(key, v);
+        switch (kind) {
+          case FitnessParameterKind::real:
+            c.fitness.params[name] = format_real(parse_real(key, text));
+            break;
+          case FitnessParameterKind::count:
+            c.fitness.params[name] = std::to_string(parse_count(key, text));
+            break;
+          case FitnessParameterKind::boolean:
+            c.fitness.params[name] = parse_bool(key, text) ? "true" : "false";
+            break;
+          case FitnessParameterKind::name:
+            c.fitness.params[name] = trim(text);
+            break;
+        }
+      };
+      table.push_back(p);
+    }
   std::sort(table.begin(), table.end(),
             [](const Parameter& a, const Parameter& b) { return a.key < b.key; });
   return table;

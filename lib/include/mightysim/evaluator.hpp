@@ -54,11 +54,15 @@ class Evaluator {
   // Evaluates `count = results.size()` networks whose weights are the rows of `positions`
   // (count x shape().weight_count(), row-major). Each evaluation starts from a clean state, so
   // a network's result does not depend on the others in the batch or on earlier calls.
-  void evaluate(std::span<const double> positions, std::span<EpisodeResult> results);
+  // `episode_keys` (one per row, or empty for all 0) choose the episodes of the `robust`
+  // function: rows with the same key see the same episodes; other functions ignore them.
+  void evaluate(std::span<const double> positions, std::span<EpisodeResult> results,
+                std::span<const std::uint64_t> episode_keys = {});
 
-  // Evaluates one network through the same kernel; appends each move to `path` when given.
+  // Evaluates one network through the same kernel; appends each move to `path` when given
+  // (for `robust`, the moves of its first episode).
   EpisodeResult evaluate_one(std::span<const double> weights,
-                             std::vector<PathPoint>* path = nullptr);
+                             std::vector<PathPoint>* path = nullptr, std::uint64_t episode_key = 0);
 
  private:
   NetworkShape shape_;

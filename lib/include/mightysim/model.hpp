@@ -2,6 +2,7 @@
 // The model's parameters as plain aggregates with the paper's values as defaults. Every field
 // says its unit, its range and its source: "text" is the paper's prose, "listing" its Appendix A.
 #include <cstdint>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -99,6 +100,9 @@ struct FitnessConfig {
   int charge_steps = 5000;             // phase 2 step budget, >= 0 (text: 5000)
   int coverage_target = 0;  // cells that end phase 1; 0 = all cells (text: 400; listing: 100)
   CoverageTest coverage_test = CoverageTest::at_least;  // listing: exactly (Hits == 100)
+  // Each function's own keys (fitness.alpha, fitness.episodes, ...) as canonical text; a key
+  // not given here takes its registered default (lib/src/fitness/).
+  std::map<std::string, std::string> params;
 };
 
 struct ModelConfig {

@@ -1,0 +1,18 @@
+// charge_only: the return-to-charger phase of two_phase alone, from the start pose.
+#include "two_phase_task.hpp"
+
+namespace mightysim {
+
+FitnessFunction charge_only_function() {
+  return {"charge_only",
+          "phase 2 of two_phase alone, from the start pose with the battery input low: "
+          "charge_steps - j when in the charger after step j; coverage = 0",
+          {},
+          nullptr,
+          [](const ModelConfig& c) {
+            return std::make_unique<fitness_detail::TwoPhaseTask>(
+                c, fitness_detail::TwoPhaseOptions{false, true});
+          }};
+}
+
+}  // namespace mightysim

@@ -1,0 +1,18 @@
+// coverage_only: the coverage phase of two_phase alone, with the same budget and bonus.
+#include "two_phase_task.hpp"
+
+namespace mightysim {
+
+FitnessFunction coverage_only_function() {
+  return {"coverage_only",
+          "phase 1 of two_phase alone: cells + (coverage_steps - j) once the target is reached; "
+          "charge = 0",
+          {},
+          nullptr,
+          [](const ModelConfig& c) {
+            return std::make_unique<fitness_detail::TwoPhaseTask>(
+                c, fitness_detail::TwoPhaseOptions{true, false});
+          }};
+}
+
+}  // namespace mightysim

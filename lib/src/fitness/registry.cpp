@@ -1,0 +1,56 @@
+#include <fmt/core.h>
+
+#include "mightysim/error.hpp"
+#include "mightysim/fitness.hpp"
+#include "mightysim/parameters.hpp"
+
+namespace mightysim {
+
+const std::vector<FitnessFunction>& fitness_functions() {
+  // One line per function.
+  static const std::vector<FitnessFunction> functions = {
+      two_phase_function(), coverage_only_function(), charge_only_function(),
+      weighted_function(),  battery_function(),       robust_function(),
+  };
+  return functions;
+}
+
+const FitnessFunction* find_fitness_function(const std::string& name) {
+  for (const auto& f : fitness_functions())
+    if (f.name == name) return &f;
+  return nullptr;
+}
+
+std::string fitness_text(const ModelConfig& config, const std::string& name) {
+  if (const auto it = config.fitness.params.find(name); it != config.fitness.params.end())
+    return it->second;
+  for (const auto& f : fitness_functions())
+    for (const auto& p : f.parameters)
+      if (p.name == name) return p.default_text;
+  throw std::logic_error("unknown fitness parameter " + name);
+}
+
+double fitness_real(const ModelConfig& config, const std::string& name) {
+  return parse_real("fitness." + name, fitness_text(config, name));
+}
+
+bool fitness_bool(const ModelConfig& config, const std::string& name) {
+  return parse_bool("fitness." + name, fitness_text(config, name));
+}
+
+std::string describe_fitness_functions() {
+  std::string out =
+      "Fitness functions (fitness.function = NAME). Every function reports two components, "
+      "'coverage' and 'charge', whose meaning each describes.\n"
+      "Shared keys: fitness.coverage_steps (5000), fitness.charge_steps (5000), "
+      "fitness.coverage_target (0 = all cells), fitness.coverage_test (at_least).\n";
+  for (const auto& f : fitness_functions()) {
+    out += fmt::format("\n{}\n  {}\n", f.name, f.summary);
+    for (const auto& p : f.parameters)
+      out += fmt::format("  fitness.{:<20} default {:<10} range {}: {}\n", p.name, p.default_text,
+                         p.range, p.help);
+  }
+  return out;
+}
+
+}  // namespace mightysim

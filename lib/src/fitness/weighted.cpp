@@ -1,0 +1,30 @@
+// weighted: alpha * coverage + beta * charge of the two-phase evaluation.
+#include <fmt/core.h>
+
+#include <cmath>
+
+#include "mightysim/error.hpp"
+#include "two_phase_task.hpp"
+
+namespace mightysim {
+
+FitnessFunction weighted_function() {
+  return {"weighted",
+          "alpha * coverage + beta * charge of two_phase; the components are reported weighted, so "
+          "fitness = coverage + charge still holds",
+          {{"alpha", "1", FitnessParameterKind::real, ">= 0", "weight of the coverage component"},
+           {"beta", "1", FitnessParameterKind::real, ">= 0", "weight of the charge component"}},
+          [](const ModelConfig& c) {
+            for (const char* key : {"alpha", "beta"})
+              if (!(fitness_real(c, key) >= 0))
+                throw InputError(
+                    fmt::format("fitness.{} = {}: must be >= 0", key, fitness_text(c, key)));
+          },
+          [](const ModelConfig& c) {
+            return std::make_unique<fitness_detail::TwoPhaseTask>(
+                c, fitness_detail::TwoPhaseOptions{true, true, fitness_real(c, "alpha"),
+                                                   fitness_real(c, "beta")});
+          }};
+}
+
+}  // namespace mightysim
