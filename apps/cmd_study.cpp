@@ -233,7 +233,24 @@ int run_study(const Args& args) {
   const bool quiet = vm.count("quiet") > 0;
   const bool no_report = vm.count("no-report") > 0;
 
-  prepare_results_folder(dir, manifest);
+  // A write that fails (disk full, a file-size limit, an I/O error) is neither bad input nor a
+  // bug: say which file and why, that the finished trials are kept, and how to continue.
+  const auto write_failure = [&](const std::runtime_error& e) {
+    int complete = 0;
+    for (const auto& t : manifest.trials) complete += trial_complete(dir, t.condition, t.run);
+    fmt::print(stderr,
+               "mightysim study: error: {}; {} of {} trials are complete and kept; once the cause "
+               "is fixed, continue with: mightysim study --resume {}\n",
+               e.what(), complete, manifest.trials.size(), dir.string());
+    return 1;
+  };
+  try {
+    prepare_results_folder(dir, manifest);
+  } catch (const InputError&) {
+    throw;
+  } catch (const std::runtime_error& e) {
+    return write_failure(e);
+  }
   Provenance provenance;
   provenance.command = resume ? "resume" : "study";
   provenance.start = utc_now_iso8601();
@@ -251,22 +268,41 @@ int run_study(const Args& args) {
   if (!quiet) options.on_progress = [&](const StudyProgress& p) { printer(p); };
   install_stop_handlers();
   StudyOutcome outcome;
-  try {
-    outcome = run_trials(dir, manifest, options);
-  } catch (...) {
-    printer.finish();
+  const auto record_failure = [&] {
     // Keep the record straight even when a trial failed; the finished trials stay.
     try {
       rebuild_study_files(dir, manifest);
+    } catch (...) {
+    }
+    try {
       provenance.end = utc_now_iso8601();
       provenance.status = "failed";
       append_provenance(dir, provenance_json_line(provenance));
     } catch (...) {
     }
+  };
+  try {
+    outcome = run_trials(dir, manifest, options);
+  } catch (const InputError&) {
+    printer.finish();
+    record_failure();
     throw;
+  } catch (const std::runtime_error& e) {
+    printer.finish();
+    record_failure();
+    return write_failure(e);
   }
   printer.finish();
-  const int complete = rebuild_study_files(dir, manifest);
+  int complete = 0;
+  try {
+    complete = rebuild_study_files(dir, manifest);
+  } catch (const InputError&) {
+    throw;
+  } catch (const std::runtime_error& e) {
+    provenance.trial_wall_seconds = outcome.trial_wall_seconds;
+    record_failure();
+    return write_failure(e);
+  }
   provenance.end = utc_now_iso8601();
   provenance.trial_wall_seconds = outcome.trial_wall_seconds;
   provenance.status = outcome.cancelled         ? "interrupted"

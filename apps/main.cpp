@@ -1,6 +1,7 @@
 #include <fmt/core.h>
 
 #include <boost/program_options/errors.hpp>
+#include <csignal>
 #include <cstdio>
 #include <exception>
 #include <string_view>
@@ -39,6 +40,9 @@ void print_usage(std::FILE* out) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // A write past the file-size limit (ulimit -f) would kill the process with SIGXFSZ; ignored,
+  // the write fails with EFBIG and the error names the file (finished trials are kept).
+  std::signal(SIGXFSZ, SIG_IGN);
   if (argc < 2) {
     print_usage(stderr);
     return 2;

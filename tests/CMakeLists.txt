@@ -7,3 +7,5 @@ add_subdirectory(stats)
 add_subdirectory(study)
 # Reports: Markdown, CSV, SVG.
 add_subdirectory(reports)
+# Reliability: bad-input corpus, faults (kill -9, failing writes, locks), scale.
+add_subdirectory(reliability)

@@ -1,0 +1,98 @@
+// Regression tests of the parser bugs found by the bad-input corpus and the fuzzers
+// (docs/reliability.md, "Findings"), through the library calls the fuzz targets use.
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include "mightysim/config_loader.hpp"
+#include "mightysim/error.hpp"
+#include "mightysim/network.hpp"
+#include "mightysim/results_reader.hpp"
+#include "mightysim/study.hpp"
+#include "process.hpp"
+
+namespace {
+
+using namespace mightysim;
+namespace fs = std::filesystem;
+
+std::string error_of(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "(no InputError)";
+}
+
+class ScratchCleanup : public ::testing::Environment {
+ public:
+  void TearDown() override {
+    std::error_code ec;
+    fs::remove_all(reliability::scratch_root(), ec);
+  }
+};
+const auto* const kCleanup = ::testing::AddGlobalTestEnvironment(new ScratchCleanup);
+
+// Control bytes (an ESC sequence here) used to reach the terminal through Boost's
+// "invalid line" message; they are refused as "not a text file" with the line.
+TEST(Parsers, ConfigWithControlBytesIsNotAText) {
+  const fs::path dir = reliability::scratch("control_bytes");
+  fs::create_directories(dir);
+  const fs::path path = dir / "escape.ini";
+  std::ofstream(path) << "[pso]\n\x1b[2J w = 0.5\n";
+  po::options_description options;
+  add_parameter_options(options, model_parameters());
+  po::variables_map vm;
+  OptionSources sources;
+  const std::string message =
+      error_of([&] { parse_config_file(path.string(), options, vm, sources); });
+  EXPECT_NE(message.find("escape.ini:2: not a text file (control byte 0x1b)"), std::string::npos)
+      << message;
+}
+
+// A header of 1e6 hidden units and 1e6 delay lines overflowed the int weight count
+// (undefined behaviour; in Release `vector::reserve` threw: "internal error", exit 1) once the
+// file had enough rows. The header is now checked against the model's limits first.
+TEST(Parsers, WeightsHeaderBeyondTheModelLimitsIsRefusedAtLineOne) {
+  std::string text = "6 1000000 2 1000000\n";
+  for (int i = 0; i < 3000006; ++i) text += "0\n";
+  const std::string message = error_of([&] { (void)parse_weights(text, "huge.weights"); });
+  EXPECT_NE(message.find("huge.weights:1: hidden 1000000 or delay 1000000 beyond the limits"),
+            std::string::npos)
+      << message;
+  EXPECT_NE(error_of([] { (void)parse_weights("6 4097 2 0\n", "w"); }).find("w:1:"),
+            std::string::npos);
+  EXPECT_NE(error_of([] { (void)parse_weights("6 2 2 65\n", "w"); }).find("w:1:"),
+            std::string::npos);
+}
+
+fs::path folder_with_generations(const std::string& name, const std::string& generations) {
+  const fs::path dir = reliability::scratch(name);
+  fs::create_directories(dir);
+  std::ofstream(dir / "manifest.json")
+      << R"({"format": "mightysim-results/1", "program_version": "0.1.0",
+             "study": {"name": "s", "runs": 1, "seed": 1}, "base_config": {},
+             "conditions": [{"name": "a", "overrides": {},
+                             "config": {"pso.generations": ")"
+      << generations << R"("}}],
+             "trials": [{"condition": "a", "run": 0, "seed": 7}], "config_hash": "x"})";
+  return dir;
+}
+
+// pso.generations = 1e300 in a manifest was cast to int (undefined behaviour) and sized a
+// vector; 1e8 allocated 2.4 GB before any trial was read. Now: a count in [0, 1e8] (the
+// model's limit), and the curve grows only with the trial files actually read.
+TEST(Parsers, ResultsManifestGenerationsAreBoundedAndAllocateNothingByThemselves) {
+  const std::string message =
+      error_of([] { (void)results::read_results(folder_with_generations("g1", "1e300")); });
+  EXPECT_NE(message.find("pso.generations = '1e300' is not a count in [0, 1e8]"),
+            std::string::npos)
+      << message;
+  const auto folder = results::read_results(folder_with_generations("g2", "100000000"));
+  ASSERT_EQ(folder.conditions.size(), 1u);
+  EXPECT_TRUE(folder.conditions[0].curve.empty());
+  EXPECT_EQ(folder.trials_complete, 0u);
+}
+
+}  // namespace
