@@ -64,6 +64,14 @@ void parse_config_file(const std::string& path, const po::options_description& f
     throw InputError(fmt::format("{}: the config file is empty", path));
   if (text.find('\0') != std::string::npos)
     throw InputError(fmt::format("{}: not a text file (contains NUL bytes)", path));
+  // Other control bytes would reach the terminal through Boost's "invalid line" message.
+  for (std::size_t i = 0, line = 1; i < text.size(); ++i) {
+    const unsigned char c = static_cast<unsigned char>(text[i]);
+    if (c == '\n') ++line;
+    if ((c < 0x20 && c != '\n' && c != '\r' && c != '\t') || c == 0x7f)
+      throw InputError(fmt::format("{}:{}: not a text file (control byte 0x{:02x})", path, line,
+                                   static_cast<unsigned>(c)));
+  }
   std::istringstream in(text);
   try {
     po::store(po::parse_config_file(in, file_options, false), vm);
