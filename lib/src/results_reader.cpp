@@ -124,7 +124,8 @@ std::variant<std::vector<double>, std::string> read_gbest_column(const fs::path&
   if (gen_col == header.size() || fit_col == header.size())
     return std::string("header lacks generation or gbest_fitness");
   std::vector<double> out;
-  out.reserve(static_cast<std::size_t>(generations) + 1);
+  // Grows with the file: a manifest's generation count alone allocates nothing.
+  out.reserve(std::min<std::size_t>(static_cast<std::size_t>(generations) + 1, 1 << 16));
   std::size_t line_no = 1;
   bool last_had_newline = true;
   while (std::getline(in, line)) {
@@ -310,8 +311,9 @@ Manifest read_manifest_file(const fs::path& path) {
     const auto g = cond.config.find("pso.generations");
     if (g == cond.config.end()) throw InputError(cwhat + ": config lacks pso.generations");
     const auto gv = to_double(g->second);
-    if (!gv || *gv < 0 || *gv != std::floor(*gv))
-      throw InputError(fmt::format("{}: pso.generations = '{}' is not a count", cwhat, g->second));
+    if (!gv || *gv < 0 || *gv != std::floor(*gv) || *gv > 1e8)
+      throw InputError(fmt::format("{}: pso.generations = '{}' is not a count in [0, 1e8]", cwhat,
+                                   g->second));
     cond.generations = static_cast<int>(*gv);
     try {
       cond.world = parse_world(cond.config);
@@ -384,7 +386,7 @@ ResultsFolder read_results(const fs::path& dir) {
   }
 
   for (const auto& c : out.manifest.conditions)
-    out.conditions.push_back({c, {}, std::vector<RunningStats>(c.generations + 1), {}, {}});
+    out.conditions.push_back({c, {}, {}, {}, {}});  // the curve is sized by its first trial
 
   // Trials in manifest order within a condition, sorted by run, so that the accumulation order
   // (and so every last bit) does not depend on how the study was sharded.
@@ -428,6 +430,8 @@ ResultsFolder read_results(const fs::path& dir) {
         continue;
       }
       const auto& gbest = std::get<std::vector<double>>(curve);
+      // Every complete trial has generations + 1 values (checked above).
+      if (cr.curve.empty()) cr.curve.resize(gbest.size());
       for (std::size_t g = 0; g < gbest.size(); ++g) cr.curve[g].add(gbest[g]);
       trial.first_gbest = gbest.front();
       trial.last_gbest = gbest.back();

@@ -117,6 +117,7 @@ struct ConditionResults {
   Condition condition;
   std::vector<Trial> trials;        // the complete trials, in run order
   std::vector<RunningStats> curve;  // gbest fitness per generation 0..G across the trials
+                                    // (empty when no trial is complete)
   // Index into `trials` of the best trial (highest final fitness, lowest run on ties).
   std::optional<std::size_t> best_trial;
   std::vector<PathPoint> best_path;  // that trial's best_path.tsv
