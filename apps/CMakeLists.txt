@@ -3,6 +3,7 @@ add_executable(mightysim
   cli_common.cpp
   cmd_train.cpp
   cmd_evaluate.cpp
+  cmd_fitness.cpp
   cmd_report.cpp
   cmd_stats.cpp
   stats_output.cpp

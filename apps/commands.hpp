@@ -14,5 +14,6 @@ int run_stats(const Args& args);
 int run_study(const Args& args);
 int run_merge(const Args& args);
 int run_report(const Args& args);
+int run_fitness(const Args& args);
 
 }  // namespace mightysim::cli

@@ -109,6 +109,7 @@ void ModelConfig::validate() const {
   require(fitness.coverage_target >= 0 && fitness.coverage_target <= world.cells(),
           "fitness.coverage_target", fitness.coverage_target,
           "must be in [0, cells] (0 = all cells)");
+  if (function->validate) function->validate(*this);
 }
 
 }  // namespace mightysim

@@ -257,7 +257,9 @@ std::vector<Parameter> build_parameters() {
   table.push_back(real_parameter("pso.vmax", &M::pso, &PsoConfig::vmax, "", ">= 0",
                                  "velocity clamp per dimension; 0 = off (listing: none)"));
   {
-    Parameter p{"fitness.function", "", "two_phase", "fitness function (text: two_phase)"};
+    Parameter p{
+        "fitness.function", "", "two_phase, coverage_only, charge_only, weighted, battery, robust",
+        "fitness function (text: two_phase); mightysim fitness --list shows each one's keys"};
     p.get = [](const M& c) { return std::vector{c.fitness.function}; };
     p.set = [](M& c, const std::vector<std::string>& v) {
       c.fitness.function = one("fitness.function", v);

@@ -3,8 +3,14 @@
 #include <fmt/core.h>
 
 #include "mightysim/pso.hpp"
+#include "mightysim/rng.hpp"
 
 namespace mightysim {
+
+std::uint64_t episode_key(std::uint64_t trial_seed, int generation) {
+  return splitmix64(trial_seed ^
+                    splitmix64(0x726F627573740000ULL + static_cast<std::uint64_t>(generation)));
+}
 
 std::vector<TrainingResult> train_group(const ModelConfig& config,
                                         std::span<const TrialSpec> trials,
@@ -22,6 +28,10 @@ std::vector<TrainingResult> train_group(const ModelConfig& config,
   std::vector<double> positions(trials.size() * particles * dimension);
   std::vector<EpisodeResult> episodes(trials.size() * particles);
   std::vector<double> fitness(particles);
+  // Episode keys of the robust function: one per trial and generation (common random numbers
+  // within a generation, new episodes each generation); other functions ignore them.
+  std::vector<std::uint64_t> keys(trials.size() * particles);
+  std::vector<std::uint64_t> best_key(trials.size(), 0);
 
   for (int generation = 0; generation <= config.pso.generations; ++generation) {
     if (cancel && cancel->load(std::memory_order_relaxed)) throw Cancelled();
@@ -30,13 +40,19 @@ std::vector<TrainingResult> train_group(const ModelConfig& config,
       std::copy(swarm.begin(), swarm.end(),
                 positions.begin() + static_cast<std::ptrdiff_t>(t * particles * dimension));
     }
-    evaluator.evaluate(positions, episodes);
+    for (std::size_t t = 0; t < swarms.size(); ++t)
+      std::fill_n(keys.begin() + static_cast<std::ptrdiff_t>(t * particles), particles,
+                  episode_key(trials[t].seed, generation));
+    evaluator.evaluate(positions, episodes, keys);
     for (std::size_t t = 0; t < swarms.size(); ++t) {
       const EpisodeResult* own = &episodes[t * particles];
       for (int p = 0; p < particles; ++p) fitness[p] = own[p].fitness;
       const GenerationRecord& record = swarms[t].accept(fitness);
       TrainingResult& result = results[t];
-      if (record.gbest_improved_by >= 0) result.best_result = own[record.gbest_improved_by];
+      if (record.gbest_improved_by >= 0) {
+        result.best_result = own[record.gbest_improved_by];
+        best_key[t] = keys[t * particles];
+      }
       if (trials[t].on_generation)
         trials[t].on_generation({record.generation, record.gbest_fitness,
                                  result.best_result.coverage, result.best_result.charge,
@@ -48,7 +64,7 @@ std::vector<TrainingResult> train_group(const ModelConfig& config,
     result.seed = trials[t].seed;
     const auto gbest = swarms[t].gbest_position();
     result.best = {shape, std::vector<double>(gbest.begin(), gbest.end())};
-    const EpisodeResult replay = evaluator.evaluate_one(gbest, &result.best_path);
+    const EpisodeResult replay = evaluator.evaluate_one(gbest, &result.best_path, best_key[t]);
     if (!(replay == result.best_result))
       throw std::logic_error(fmt::format(
           "re-evaluating the gbest of seed {} gave fitness {} instead of the recorded {}",

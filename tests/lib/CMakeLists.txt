@@ -1,4 +1,5 @@
 add_executable(engine_tests
+  fitness_functions_test.cpp
   fitness_test.cpp
   kinematics_test.cpp
   network_test.cpp

@@ -58,6 +58,10 @@ std::vector<TrainingResult> train_group(const ModelConfig& config,
                                         std::span<const TrialSpec> trials,
                                         const std::atomic<bool>* cancel = nullptr);
 
+// The robust function's episode key of a trial's generation: splitmix64(seed ^
+// splitmix64(0x726F627573740000 + generation)).
+std::uint64_t episode_key(std::uint64_t trial_seed, int generation);
+
 // generations.csv: header and one line per generation (numbers in shortest round-trip form).
 std::string generations_csv_header();
 std::string generations_csv_line(const GenerationLog& log);
