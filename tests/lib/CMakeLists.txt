@@ -17,3 +17,11 @@ target_compile_definitions(engine_cli_tests PRIVATE MIGHTYSIM_BIN="$<TARGET_FILE
                                                    MIGHTYSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(engine_cli_tests mightysim)
 gtest_discover_tests(engine_cli_tests DISCOVERY_TIMEOUT 60)
+
+# The listing profile against the listing's own code, built out of tree from ../shared.
+add_executable(listing_oracle_tests listing_oracle_test.cpp)
+target_link_libraries(listing_oracle_tests PRIVATE GTest::gtest_main)
+target_compile_definitions(listing_oracle_tests PRIVATE MIGHTYSIM_BIN="$<TARGET_FILE:mightysim>"
+                                                       MIGHTYSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(listing_oracle_tests mightysim)
+gtest_discover_tests(listing_oracle_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
