@@ -156,6 +156,9 @@ struct NoiseTable {
 struct EpisodeSetup {
   Pose start;
   const NoiseTable* noise = nullptr;
+  const double* carried_inputs = nullptr;  // fitness.state = carried: inputs dx .. IR to start from
+  double carried_charged = 0;
+  const double* buffer = nullptr;  // network.buffer = persistent: the delay slots
 };
 
 struct KernelState final : CoverageCells {
@@ -182,7 +185,9 @@ struct KernelState final : CoverageCells {
   std::vector<int> tick;                 // moves made in this evaluation
   std::vector<std::uint64_t> visited;    // [slot][word] coverage bitmap
   std::unique_ptr<EpisodeTask> task;     // the fitness function's bookkeeping
-  bool noisy = false;                    // some slot of this run has a noise table
+  // The state each row ended in (all inputs, heading, charger flag), for carried evaluations.
+  std::vector<double> end_inputs, end_heading, end_charged;
+  bool noisy = false;  // some slot of this run has a noise table
 
   // The robust wrapper's settings (fitness.function = robust).
   bool robust = false;
@@ -337,6 +342,9 @@ struct KernelState final : CoverageCells {
     Lane* lane_in = &in[static_cast<std::size_t>(b) * inputs];
     for (int i = 0; i < inputs; ++i) lane_in[i][k] = 0;  // delay lines start at 0
     if (shape.bias) lane_in[inputs - 1][k] = 1;
+    if (setup.buffer)
+      for (int d = 0; d < shape.delay * NetworkShape::kOutputs; ++d)
+        lane_in[kFirstDelaySlot + d][k] = setup.buffer[d];
     x[b][k] = setup.start.x;
     y[b][k] = setup.start.y;
     heading[b][k] = setup.start.heading;
@@ -696,6 +704,80 @@ struct KernelState final : CoverageCells {
                 words_per_lane, visited.begin() + static_cast<std::ptrdiff_t>(to) * words_per_lane);
   }
 
+  void capture_end(int slot) {
+    const int b = slot / kLanes, k = slot % kLanes, p = particle[slot];
+    for (int i = 0; i < inputs; ++i)
+      end_inputs[static_cast<std::size_t>(p) * inputs + i] =
+          in[static_cast<std::size_t>(b) * inputs + i][k];
+    end_heading[p] = heading[b][k];
+    end_charged[p] = charged[b][k];
+  }
+
+  // The listing's evaluation order (fitness.state = carried, network.buffer = persistent):
+  // `chains` swarms of equal size side by side; within a chain, particle p starts from the
+  // state particle p - 1 ended in (the last particle hands over to the next call), so the
+  // chains step in lockstep, one particle index at a time. Persistent buffers belong to rows.
+  int chains = 1;
+  std::vector<double> carry_inputs, carry_heading, carry_charged;
+  std::vector<char> carry_valid;
+  std::vector<double> buffers;
+
+  void run_stateful(std::span<const double> positions, std::span<EpisodeResult> results) {
+    const int count = static_cast<int>(results.size());
+    const bool carried = config.fitness.state == EvaluationState::carried;
+    const bool persistent = config.network.buffer == RecurrentBuffer::persistent;
+    if (count % chains != 0)
+      throw std::invalid_argument("Evaluator: rows are not a whole number of chains");
+    const int per_chain = count / chains;
+    const std::size_t dim = static_cast<std::size_t>(shape.weight_count());
+    const int slots = shape.delay * NetworkShape::kOutputs;
+    if (buffers.size() != static_cast<std::size_t>(count) * slots)
+      buffers.assign(static_cast<std::size_t>(count) * slots, 0.0);
+    if (carry_valid.size() != static_cast<std::size_t>(chains)) {
+      carry_valid.assign(chains, 0);
+      carry_inputs.assign(static_cast<std::size_t>(chains) * kFirstDelaySlot, 0.0);
+      carry_heading.assign(chains, config.world.start.heading);
+      carry_charged.assign(chains, 0.0);
+    }
+    const int rounds = carried ? per_chain : 1;
+    const int width = carried ? chains : count;
+    std::vector<double> subset(static_cast<std::size_t>(width) * dim);
+    std::vector<EpisodeResult> out(width);
+    std::vector<EpisodeSetup> setups(width);
+    std::vector<int> rows(width);
+    for (int round = 0; round < rounds; ++round) {
+      for (int j = 0; j < width; ++j) {
+        const int row = carried ? j * per_chain + round : j;
+        rows[j] = row;
+        std::copy_n(positions.begin() + static_cast<std::ptrdiff_t>(row * dim), dim,
+                    subset.begin() + static_cast<std::ptrdiff_t>(j * dim));
+        EpisodeSetup& setup = setups[j];
+        setup = EpisodeSetup{config.world.start, nullptr};
+        if (persistent) setup.buffer = &buffers[static_cast<std::size_t>(row) * slots];
+        if (carried && carry_valid[j]) {
+          setup.start.heading = carry_heading[j];
+          setup.carried_inputs = &carry_inputs[static_cast<std::size_t>(j) * kFirstDelaySlot];
+          setup.carried_charged = carry_charged[j];
+        }
+      }
+      run<false>(subset, out, nullptr, setups);
+      for (int j = 0; j < width; ++j) {
+        results[rows[j]] = out[j];
+        const double* end = &end_inputs[static_cast<std::size_t>(j) * inputs];
+        if (persistent)
+          std::copy_n(end + kFirstDelaySlot, slots,
+                      &buffers[static_cast<std::size_t>(rows[j]) * slots]);
+        if (carried) {
+          std::copy_n(end, kFirstDelaySlot,
+                      &carry_inputs[static_cast<std::size_t>(j) * kFirstDelaySlot]);
+          carry_heading[j] = end_heading[j];
+          carry_charged[j] = end_charged[j];
+          carry_valid[j] = 1;
+        }
+      }
+    }
+  }
+
   // Evaluates every row of `positions`; setups[p] gives row p's start (default: world.start).
   template <bool kRecord>
   void run(std::span<const double> positions, std::span<EpisodeResult> results,
@@ -713,6 +795,15 @@ struct KernelState final : CoverageCells {
       load(p, p, positions.subspan(p * dim, dim), setup);
     }
     for (int b = 0; b < blocks; ++b) initial_sensors(b);
+    for (int p = 0; p < count && !setups.empty(); ++p) {
+      if (!setups[p].carried_inputs) continue;
+      Lane* lane_in = &in[static_cast<std::size_t>(p / kLanes) * inputs];
+      for (int i = kDx; i <= kIr; ++i) lane_in[i][p % kLanes] = setups[p].carried_inputs[i];
+      charged[p / kLanes][p % kLanes] = setups[p].carried_charged;
+    }
+    end_inputs.resize(static_cast<std::size_t>(count) * inputs);
+    end_heading.resize(count);
+    end_charged.resize(count);
     int active = count;
     while (active > 0) {
       const int active_blocks = (active + kLanes - 1) / kLanes;
@@ -722,6 +813,7 @@ struct KernelState final : CoverageCells {
         if constexpr (kRecord) path->push_back({x[0][0], y[0][0], task->phase(0)});
         if (!done) continue;
         results[particle[slot]] = task->result(slot);
+        capture_end(slot);
         --active;
         if (slot != active) move_slot(active, slot);
       }
@@ -740,10 +832,20 @@ Evaluator& Evaluator::operator=(Evaluator&&) noexcept = default;
 
 void Evaluator::evaluate(std::span<const double> positions, std::span<EpisodeResult> results,
                          std::span<const std::uint64_t> episode_keys) {
-  if (!state_->robust)
+  const bool stateful = state_->config.fitness.state == EvaluationState::carried ||
+                        state_->config.network.buffer == RecurrentBuffer::persistent;
+  if (stateful && !state_->robust)
+    state_->run_stateful(positions, results);
+  else if (!state_->robust)
     state_->run<false>(positions, results, nullptr);
   else
     state_->run_robust<false>(positions, results, nullptr, episode_keys);
+}
+
+void Evaluator::set_chains(int chains) {
+  if (chains < 1) throw std::invalid_argument("Evaluator::set_chains: need at least 1");
+  state_->chains = chains;
+  state_->carry_valid.clear();
 }
 
 SensorReading sense_at(const ModelConfig& config, const Pose& pose) {

@@ -324,6 +324,16 @@ std::vector<Parameter> build_parameters() {
       choice_parameter("fitness.coverage_test", &M::fitness, &FitnessConfig::coverage_test,
                        {{"at_least", CoverageTest::at_least}, {"exactly", CoverageTest::exactly}},
                        "phase 1 ends when cells >= target (text) or cells == target (listing)"));
+  table.push_back(choice_parameter(
+      "fitness.state", &M::fitness, &FitnessConfig::state,
+      {{"clean", EvaluationState::clean}, {"carried", EvaluationState::carried}},
+      "every evaluation starts from a clean state (text) or carries heading, displacement "
+      "and sensor flags over from the previous particle's evaluation (listing: carried)"));
+  table.push_back(choice_parameter(
+      "network.buffer", &M::network, &NetworkConfig::buffer,
+      {{"reset", RecurrentBuffer::reset}, {"persistent", RecurrentBuffer::persistent}},
+      "delay lines start at 0 in every evaluation (text) or keep what the same particle's "
+      "network left in its last evaluation (listing: persistent)"));
   // Each fitness function's own keys, from the registry.
   for (const auto& function : fitness_functions())
     for (const auto& fp : function.parameters) {

@@ -20,6 +20,7 @@ std::vector<TrainingResult> train_group(const ModelConfig& config,
   const NetworkShape shape = evaluator.shape();
   const int particles = config.pso.particles;
   const std::size_t dimension = static_cast<std::size_t>(shape.weight_count());
+  evaluator.set_chains(static_cast<int>(trials.size()));
   std::vector<Pso> swarms;
   swarms.reserve(trials.size());
   for (const auto& trial : trials)
@@ -64,8 +65,12 @@ std::vector<TrainingResult> train_group(const ModelConfig& config,
     result.seed = trials[t].seed;
     const auto gbest = swarms[t].gbest_position();
     result.best = {shape, std::vector<double>(gbest.begin(), gbest.end())};
+    // The best path is replayed from a clean state. Under the listing's carried state the
+    // recorded fitness depended on the evaluation order, so only then may the replay differ.
     const EpisodeResult replay = evaluator.evaluate_one(gbest, &result.best_path, best_key[t]);
-    if (!(replay == result.best_result))
+    const bool order_dependent = config.fitness.state == EvaluationState::carried ||
+                                 config.network.buffer == RecurrentBuffer::persistent;
+    if (!order_dependent && !(replay == result.best_result))
       throw std::logic_error(fmt::format(
           "re-evaluating the gbest of seed {} gave fitness {} instead of the recorded {}",
           result.seed, replay.fitness, result.best_result.fitness));

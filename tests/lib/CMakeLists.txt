@@ -2,6 +2,7 @@ add_executable(engine_tests
   fitness_functions_test.cpp
   fitness_test.cpp
   kinematics_test.cpp
+  listing_state_test.cpp
   network_test.cpp
   pso_test.cpp
   reference_model_test.cpp

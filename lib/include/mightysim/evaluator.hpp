@@ -59,6 +59,11 @@ class Evaluator {
   void evaluate(std::span<const double> positions, std::span<EpisodeResult> results,
                 std::span<const std::uint64_t> episode_keys = {});
 
+  // With fitness.state = carried or network.buffer = persistent (the listing's behaviour),
+  // evaluations depend on earlier ones: rows form `chains` swarms of equal size, each carrying
+  // its robot state from particle to particle and call to call. Default 1.
+  void set_chains(int chains);
+
   // Evaluates one network through the same kernel; appends each move to `path` when given
   // (for `robust`, the moves of its first episode).
   EpisodeResult evaluate_one(std::span<const double> weights,

@@ -39,6 +39,8 @@ enum class DelayLines { text, listing };    // listing: the d2 shift bug drops o
 enum class BatteryInput { text, listing };  // listing: -1 in coverage, +1 when seeking the charger
 enum class IrInput { ir, zero };            // listing: the sixth input is never assigned (0)
 enum class CoverageTest { at_least, exactly };
+enum class EvaluationState { clean, carried };     // carried: the listing's one shared robot
+enum class RecurrentBuffer { reset, persistent };  // persistent: each network keeps its buffer
 
 struct WorldConfig {
   double width = 100;   // > 0, world units (text: 100 x 100)
@@ -74,6 +76,7 @@ struct NetworkConfig {
   DelayLines delay_lines = DelayLines::text;        // listing: listing
   BatteryInput battery_input = BatteryInput::text;  // listing: listing
   IrInput ir_input = IrInput::ir;                   // listing: zero
+  RecurrentBuffer buffer = RecurrentBuffer::reset;  // listing: persistent
 };
 
 // How the kernel computes exp, sin and cos. `vector` is the fast default (SIMD polynomials,
@@ -100,6 +103,9 @@ struct FitnessConfig {
   int charge_steps = 5000;             // phase 2 step budget, >= 0 (text: 5000)
   int coverage_target = 0;  // cells that end phase 1; 0 = all cells (text: 400; listing: 100)
   CoverageTest coverage_test = CoverageTest::at_least;  // listing: exactly (Hits == 100)
+  // carried: heading, displacement and sensor flags carry over from the previous evaluation
+  // of the same swarm, in particle order (listing Q1); only the position is reset.
+  EvaluationState state = EvaluationState::clean;
   // Each function's own keys (fitness.alpha, fitness.episodes, ...) as canonical text; a key
   // not given here takes its registered default (lib/src/fitness/).
   std::map<std::string, std::string> params;
