@@ -96,10 +96,13 @@ inline void accumulate(Lane& sum, const Lane& a, const Lane& b, MathMode math) {
 // (truncation error below 1e-17 relative). t is clamped to [-700, 700] so that 2^n stays a
 // normal double; beyond that the logistic is 0 or 1 to within 1e-304 anyway. Eigen 3.4's own
 // vector exp spends a division per call, which made it the kernel's bottleneck.
-inline Lane sigmoid(const Lane& x, MathMode math) {
+// With libm only the first `lanes` lanes are computed: the rest of a part-filled block is
+// stale and libm is paid per lane, not per vector.
+inline Lane sigmoid(const Lane& x, MathMode math, int lanes) {
   Lane out;
   if (math == MathMode::libm) {
-    for (int k = 0; k < kLanes; ++k) out[k] = 1.0 / (1.0 + std::exp(-x[k]));
+    for (int k = 0; k < lanes; ++k) out[k] = 1.0 / (1.0 + std::exp(-x[k]));
+    for (int k = lanes; k < kLanes; ++k) out[k] = 0.5;
     return out;
   }
   constexpr double kLog2e = 1.4426950408889634074;
@@ -188,6 +191,7 @@ struct KernelState final : CoverageCells {
   // The state each row ended in (all inputs, heading, charger flag), for carried evaluations.
   std::vector<double> end_inputs, end_heading, end_charged;
   bool noisy = false;  // some slot of this run has a noise table
+  int live = kLanes;   // lanes of the block being stepped that are in use
 
   // The robust wrapper's settings (fitness.function = robust).
   bool robust = false;
@@ -397,7 +401,7 @@ struct KernelState final : CoverageCells {
       sincos_vector(heading[b], sin_h[b], cos_h[b]);
       return;
     }
-    for (int k = 0; k < kLanes; ++k) {
+    for (int k = 0; k < live; ++k) {
       cos_h[b][k] = std::cos(heading[b][k]);
       sin_h[b][k] = std::sin(heading[b][k]);
     }
@@ -426,6 +430,11 @@ struct KernelState final : CoverageCells {
       // angle, each angle wrapped by the heading rule and taken through cos and sin itself.
       const double angle = config.robot.whisker_angle;
       for (int k = 0; k < kLanes; ++k) {
+        if (k >= live) {  // stale lanes of a part-filled block: no libm calls
+          left_x[k] = right_x[k] = px[k];
+          left_y[k] = right_y[k] = py[k];
+          continue;
+        }
         const double first = wrap_angle(heading[b][k] - angle);
         const double second = wrap_angle(heading[b][k] + angle);
         left_x[k] = px[k] + length * cosine(first);
@@ -482,7 +491,7 @@ struct KernelState final : CoverageCells {
     for (int h = 0; h < hidden; ++h) {
       Lane sum = wi[h] * lane_in[0];
       for (int i = 1; i < inputs; ++i) accumulate(sum, wi[i * hidden + h], lane_in[i], math);
-      hidden_act[h] = sigmoid(sum, math);
+      hidden_act[h] = sigmoid(sum, math, live);
     }
     Lane out0 = wo[0] * hidden_act[0];
     Lane out1 = wo[1] * hidden_act[0];
@@ -490,8 +499,8 @@ struct KernelState final : CoverageCells {
       accumulate(out0, wo[h * 2], hidden_act[h], math);
       accumulate(out1, wo[h * 2 + 1], hidden_act[h], math);
     }
-    out0 = sigmoid(out0, math);
-    out1 = sigmoid(out1, math);
+    out0 = sigmoid(out0, math, live);
+    out1 = sigmoid(out1, math, live);
     // Delay lines hold the sigmoid outputs, most recent first.
     if (config.network.delay_lines == DelayLines::text) {
       for (int d = shape.delay - 1; d >= 1; --d) {
@@ -807,7 +816,11 @@ struct KernelState final : CoverageCells {
     int active = count;
     while (active > 0) {
       const int active_blocks = (active + kLanes - 1) / kLanes;
-      for (int b = 0; b < active_blocks; ++b) step_block(b);
+      for (int b = 0; b < active_blocks; ++b) {
+        live = std::min(kLanes, active - b * kLanes);
+        step_block(b);
+      }
+      live = kLanes;
       for (int slot = active - 1; slot >= 0; --slot) {
         const bool done = after_move(slot);
         if constexpr (kRecord) path->push_back({x[0][0], y[0][0], task->phase(0)});
