@@ -228,7 +228,10 @@ Manifest make_manifest(const StudySettings& settings, const ModelConfig& base,
     seen[spec.name] = spec.source;
     // Group the overrides by key, keeping the order of first appearance.
     std::vector<std::pair<std::string, std::vector<std::string>>> grouped;
-    for (const auto& [key, value] : spec.overrides) {
+    for (const auto& entry : spec.overrides) {
+      // Not a structured binding: clang 14 (the fuzz preset) cannot capture one in a lambda.
+      const std::string& key = entry.first;
+      const std::string& value = entry.second;
       auto it = std::find_if(grouped.begin(), grouped.end(),
                              [&](const auto& g) { return g.first == key; });
       if (it == grouped.end()) {
