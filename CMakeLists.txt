@@ -46,3 +46,9 @@ if(MIGHTYSIM_BENCHMARKS)
   find_package(benchmark REQUIRED)
   add_subdirectory(bench)
 endif()
+
+# libFuzzer targets and their bounded CTest runs (label `fuzz`); the `fuzz` preset turns this on.
+if(MIGHTYSIM_FUZZERS)
+  enable_testing()
+  add_subdirectory(fuzz)
+endif()

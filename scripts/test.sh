@@ -3,7 +3,8 @@
 #   1. the whole test suite on the Release build;
 #   2. the suite again under AddressSanitizer + UndefinedBehaviorSanitizer (the `asan` preset),
 #      skipping only the tests labelled `long` (the long end-to-end study runs);
-#   3. the bounded fuzz runs, when the fuzz targets exist (label `fuzz`).
+#   3. the bounded fuzz runs: each libFuzzer target for 30 s (label `fuzz`, the `fuzz` preset;
+#      MIGHTYSIM_FUZZ_SECONDS changes the time).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 jobs=$(nproc 2>/dev/null || echo 2)
@@ -20,3 +21,10 @@ cmake --preset asan
 cmake --build --preset asan -j "$jobs"
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
   ctest --preset asan -j "$jobs" --timeout 900
+
+echo "== libFuzzer targets, each run for ${MIGHTYSIM_FUZZ_SECONDS:-30} s (label 'fuzz')"
+# clang, ASan + UBSan; the seed corpora are fuzz/corpus/<target>/, new inputs go to
+# build/fuzz/fuzz/fuzz-work/<target>/ (docs/reliability.md).
+cmake --preset fuzz -DMIGHTYSIM_FUZZ_SECONDS="${MIGHTYSIM_FUZZ_SECONDS:-30}"
+cmake --build --preset fuzz -j "$jobs"
+UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 ctest --preset fuzz -j "$jobs" --timeout 600
