@@ -59,6 +59,20 @@ int main(int argc, char** argv) {
   }
   for (const auto& command : kCommands) {
     if (command.name != first) continue;
+    // Boost.Program_options replaces %NAME% placeholders in its messages until none is left, so
+    // an argument holding one (as an unknown option or a bad value) made what() loop forever.
+    for (int i = 2; i < argc; ++i) {
+      const std::string_view arg = argv[i];
+      for (std::size_t p = arg.find('%'); p != std::string_view::npos; p = arg.find('%', p + 1)) {
+        std::size_t q = p + 1;
+        while (q < arg.size() && ((arg[q] >= 'a' && arg[q] <= 'z') || arg[q] == '_')) ++q;
+        if (q > p + 1 && q < arg.size() && arg[q] == '%') {
+          fmt::print(stderr, "mightysim {}: error: argument '{}': '{}' is not allowed\n", first,
+                     arg, arg.substr(p, q - p + 1));
+          return 2;
+        }
+      }
+    }
     const mightysim::cli::Args args(argv + 2, argv + argc);
     try {
       return command.run(args);

@@ -2,7 +2,9 @@
 
 #include <fmt/core.h>
 
+#include <cctype>
 #include <fstream>
+#include <string_view>
 #include <sstream>
 
 #include "mightysim/error.hpp"
@@ -64,6 +66,24 @@ void parse_config_file(const std::string& path, const po::options_description& f
     throw InputError(fmt::format("{}: the config file is empty", path));
   if (text.find('\0') != std::string::npos)
     throw InputError(fmt::format("{}: not a text file (contains NUL bytes)", path));
+  // Boost.Program_options builds its messages by replacing %NAME% placeholders until none is
+  // left: a placeholder in the text it quotes (a section, a key, a bad line) makes what() loop
+  // forever (Boost 1.74). Refuse one before Boost sees it; comments (after '#') never reach it.
+  for (std::size_t start = 0, line = 1; start < text.size(); ++line) {
+    std::size_t end = text.find('\n', start);
+    if (end == std::string::npos) end = text.size();
+    const std::string_view content = std::string_view(text).substr(start, end - start);
+    const std::string_view code = content.substr(0, content.find('#'));
+    for (std::size_t p = code.find('%'); p != std::string_view::npos; p = code.find('%', p + 1)) {
+      std::size_t q = p + 1;
+      while (q < code.size() && (std::islower(static_cast<unsigned char>(code[q])) || code[q] == '_'))
+        ++q;
+      if (q > p + 1 && q < code.size() && code[q] == '%')
+        throw InputError(fmt::format("{}:{}: '{}' is not allowed outside comments", path, line,
+                                     code.substr(p, q - p + 1)));
+    }
+    start = end + 1;
+  }
   // Other control bytes would reach the terminal through Boost's "invalid line" message.
   for (std::size_t i = 0, line = 1; i < text.size(); ++i) {
     const unsigned char c = static_cast<unsigned char>(text[i]);
