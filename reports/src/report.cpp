@@ -1,6 +1,7 @@
 #include "mightysim/reports/report.hpp"
 
 #include <fmt/core.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <charconv>
@@ -139,7 +140,9 @@ class Writer {
   Writer(fs::path dir, ReportOutcome& outcome) : dir_(std::move(dir)), outcome_(outcome) {}
   void write(const std::string& name, const std::string& content) {
     const fs::path path = dir_ / name;
-    const fs::path tmp = dir_ / (name + ".tmp");
+    // NAME.tmp.PID, as every file of the results folder: two processes finishing one study at
+    // once (both write the same report) must not share a temporary file.
+    const fs::path tmp = dir_ / fmt::format("{}.tmp.{}", name, ::getpid());
     {
       std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
       out << content;
@@ -149,8 +152,9 @@ class Writer {
     std::error_code ec;
     fs::rename(tmp, path, ec);
     if (ec) {
+      const std::string reason = ec.message();
       fs::remove(tmp, ec);
-      throw std::runtime_error(fmt::format("{}: cannot be written", path.string()));
+      throw std::runtime_error(fmt::format("{}: cannot be written: {}", path.string(), reason));
     }
     outcome_.files.push_back(name);
   }
