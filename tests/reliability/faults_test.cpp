@@ -26,7 +26,7 @@ const V kWrite = {"--fitness.coverage_steps", "50", "--fitness.charge_steps", "5
                   "--pso.generations",        "60", "--study.runs",           "3"};
 // Trials long enough (tens of milliseconds) for kills to land in the middle of the study.
 const V kSlower = {"--fitness.coverage_steps", "300", "--fitness.charge_steps", "300",
-                   "--pso.generations",        "40",  "--study.runs",           "3"};
+                   "--pso.generations",        "120", "--study.runs",           "3"};
 
 class ScratchCleanup : public ::testing::Environment {
  public:
@@ -97,11 +97,14 @@ void expect_no_temporaries(const fs::path& dir) {
     EXPECT_EQ(e.path().filename().string().find(".tmp."), std::string::npos) << e.path();
 }
 
+double g_reference_seconds = 0;  // wall time of the uninterrupted run of kSlower
+
 const fs::path& slower_reference() {
   static const fs::path dir = [] {
     const fs::path d = scratch("slower_reference");
     const Result r = run(V{"study", "--out", d.string(), "--quiet", "--threads", "2"} + kSlower);
     EXPECT_EQ(r.exit_code, 0) << r.describe();
+    g_reference_seconds = r.wall_seconds;
     return d;
   }();
   return dir;
@@ -126,8 +129,10 @@ TEST(StudyFaultsLong, KillNineAtRandomMomentsThenResumeGivesIdenticalFiles) {
   std::uint64_t seed = std::random_device{}();
   if (const char* s = std::getenv("MIGHTYSIM_KILL_SEED")) seed = std::strtoull(s, nullptr, 10);
   std::mt19937_64 rng(seed);
-  std::uniform_int_distribution<int> delay_ms(1, 400);
-  SCOPED_TRACE(fmt::format("MIGHTYSIM_KILL_SEED={}", seed));
+  // Kill moments within the time an uninterrupted run takes, whatever the engine's speed.
+  const int span_ms = std::max(20, static_cast<int>(g_reference_seconds * 900));
+  std::uniform_int_distribution<int> delay_ms(1, span_ms);
+  SCOPED_TRACE(fmt::format("MIGHTYSIM_KILL_SEED={}; delays 1 to {} ms", seed, span_ms));
 
   const fs::path dir = scratch("random_kills");
   int kills = 0;
