@@ -2,6 +2,9 @@
 // persistent) against the text's clean state.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <numbers>
+
 #include "mightysim/evaluator.hpp"
 #include "mightysim/parameters.hpp"
 #include "mightysim/rng.hpp"
@@ -201,6 +204,130 @@ TEST(ListingOptions, BatteryInputListingIsReversed) {
   path.clear();
   listing.evaluate_one(follow.values, &path);
   EXPECT_EQ(path.back().x, 50.0);
+}
+
+}  // namespace
+}  // namespace mightysim
+
+namespace mightysim {
+namespace {
+
+void set_opt(ModelConfig& c, const std::string& key, const std::string& value) {
+  find_parameter(key)->set(c, {value});
+}
+
+// A bias network with one hidden unit held at 1: wheels 2 sigmoid(a) - 1 and 2 sigmoid(b) - 1.
+Weights two_wheels(double a, double b) {
+  Weights w{NetworkShape::from({1, 0, true}), std::vector<double>(7 + 2, 0.0)};
+  w.values[6] = 40;
+  w.values[7] = a;
+  w.values[8] = b;
+  return w;
+}
+
+std::vector<PathPoint> path_of(const ModelConfig& c, const Weights& w) {
+  Evaluator e(c);
+  std::vector<PathPoint> path;
+  e.evaluate_one(w.values, &path);
+  return path;
+}
+
+ModelConfig one_step_at(double x, double y, double heading) {
+  ModelConfig c;
+  c.network = {1, 0, true};
+  c.world.start = {x, y, heading};
+  c.fitness.coverage_steps = 1;
+  c.fitness.charge_steps = 0;
+  return c;
+}
+
+TEST(ListingOptions, CoveragePointBeforeClampMarksTheCellInsideTheObstacle) {
+  // Obstacle [42, 69.5] x [55, 101] off the grid lines. From (47, 68.4) north at speed 1:
+  // (47, 69.4) marks cell row 13; the next proposed point (47, 70.4) lies inside the obstacle
+  // in row 14 and is clamped back to (47, 69.5) in row 13.
+  ModelConfig c = one_step_at(47, 68.4, std::numbers::pi / 2);
+  c.world.obstacles = {{42, 69.5, 55, 101}};
+  c.fitness.coverage_steps = 2;
+  const Weights straight = two_wheels(40, 40);
+  Evaluator after(c);
+  EXPECT_EQ(after.evaluate_one(straight.values).cells, 1);
+  set_opt(c, "world.coverage_point", "before_clamp");
+  Evaluator before(c);
+  EXPECT_EQ(before.evaluate_one(straight.values).cells, 2);
+}
+
+TEST(ListingOptions, ChargerRegionIsOverriddenByAnObstacle) {
+  // An obstacle [18, 5, 30, 15] overlapping the charger [0, 20]^2. From (17.5, 10) east the
+  // proposed point (18.5, 10) is in the obstacle; the clamped centre (18, 10) is in the charger.
+  ModelConfig c = one_step_at(17.5, 10, 0);
+  c.world.obstacles = {{18, 5, 30, 15}};
+  c.fitness.function = "charge_only";
+  c.fitness.charge_steps = 5;
+  const Weights straight = two_wheels(40, 40);
+  Evaluator centre(c);
+  EXPECT_EQ(centre.evaluate_one(straight.values).charge_bonus, 5);
+  set_opt(c, "world.charger_test", "region");
+  Evaluator region(c);
+  EXPECT_EQ(region.evaluate_one(straight.values).charge_bonus, 0);
+}
+
+TEST(ListingOptions, ReflectTurnsAClockwiseTurnAtHeadingZeroCounterClockwise) {
+  // Left wheel 1, right wheel 2 sigmoid(-ln 3) - 1 = -0.5... use sigmoid(ln 3) = 0.75: right
+  // 0.5, so the robot moves 0.5 and turns by (0.5 - 1) / 3 = -1/6. Wrapped, the heading is
+  // 2 pi - 1/6 (y decreases); reflected, it is +1/6 (y increases).
+  ModelConfig c = one_step_at(50, 50, 0);
+  const Weights turn = two_wheels(40, std::log(3.0));
+  EXPECT_LT(path_of(c, turn)[0].y, 50.0);
+  set_opt(c, "robot.heading_wrap", "reflect");
+  EXPECT_GT(path_of(c, turn)[0].y, 50.0);
+}
+
+TEST(ListingOptions, PiIsTheListingsShortValueInTheWrap) {
+  // The same clockwise turn, wrapped with pi = 3.14159265: the heading is 2 * 3.14159265 - 1/6,
+  // 7.18e-9 rad less than with pi, so y moves by about 0.5 cos(1/6) 7.18e-9 = 3.5e-9 more.
+  ModelConfig c = one_step_at(50, 50, 0);
+  c.numerics.math = MathMode::libm;
+  const Weights turn = two_wheels(40, std::log(3.0));
+  const double y_text = path_of(c, turn)[0].y;
+  set_opt(c, "robot.pi", "3.14159265");
+  const double y_listing = path_of(c, turn)[0].y;
+  EXPECT_NEAR(y_text - y_listing, 0.5 * std::cos(1.0 / 6) * (2 * std::numbers::pi - 2 * 3.14159265),
+              2e-10);
+}
+
+TEST(ListingOptions, ReverseFasterMovesByTheLargerMagnitude) {
+  // Left -1, right 2 sigmoid(ln(1/3)) - 1 = -0.5: the text reverses by 0.5, the listing by 1.
+  ModelConfig c = one_step_at(50, 50, 0);
+  c.numerics.math = MathMode::libm;
+  const Weights back = two_wheels(-40, std::log(1.0 / 3));
+  const auto moved = [&] {
+    const PathPoint p = path_of(c, back)[0];
+    return std::hypot(p.x - 50, p.y - 50);
+  };
+  EXPECT_NEAR(moved(), 0.5, 1e-12);
+  set_opt(c, "robot.reverse", "faster");
+  EXPECT_NEAR(moved(), 1.0, 1e-12);
+}
+
+TEST(ListingOptions, DelayLinesListingNeverFillsTheLastSlot) {
+  // A d2 network that listens only to input 9: out1(t-2) in the text, a slot the listing never
+  // writes. Its wheels are 2 sigmoid(4 h) - 1 with h = sigmoid(40 in9): 0.76 while in9 = 0;
+  // from step 2 on, in the text, in9 = out1(0) = 0.88, h = 1 and the wheels 0.96.
+  ModelConfig c;
+  c.network = {1, 2, false};
+  c.world.start = {50, 50, 0};
+  c.fitness.coverage_steps = 4;
+  c.fitness.charge_steps = 0;
+  Weights w{NetworkShape::from(c.network), std::vector<double>(10 + 2, 0.0)};
+  w.values[9] = 40;  // input 9 -> hidden
+  w.values[10] = 4;  // hidden -> left
+  w.values[11] = 4;  // hidden -> right
+  const auto text = path_of(c, w);
+  set_opt(c, "network.delay_lines", "listing");
+  const auto listing = path_of(c, w);
+  EXPECT_EQ(text[1].x, listing[1].x);
+  EXPECT_NEAR(text[2].x - text[1].x, 2 / (1 + std::exp(-4.0)) - 1, 1e-9);
+  EXPECT_NEAR(listing[2].x - listing[1].x, 2 / (1 + std::exp(-2.0)) - 1, 1e-9);
 }
 
 }  // namespace
