@@ -4,8 +4,8 @@
 
 #include <cctype>
 #include <fstream>
-#include <string_view>
 #include <sstream>
+#include <string_view>
 
 #include "mightysim/error.hpp"
 #include "mightysim/io.hpp"
@@ -76,7 +76,8 @@ void parse_config_file(const std::string& path, const po::options_description& f
     const std::string_view code = content.substr(0, content.find('#'));
     for (std::size_t p = code.find('%'); p != std::string_view::npos; p = code.find('%', p + 1)) {
       std::size_t q = p + 1;
-      while (q < code.size() && (std::islower(static_cast<unsigned char>(code[q])) || code[q] == '_'))
+      while (q < code.size() &&
+             (std::islower(static_cast<unsigned char>(code[q])) || code[q] == '_'))
         ++q;
       if (q > p + 1 && q < code.size() && code[q] == '%')
         throw InputError(fmt::format("{}:{}: '{}' is not allowed outside comments", path, line,

@@ -98,9 +98,10 @@ Weights parse_weights(std::string_view text, const std::string& source_name) {
   // The model's own limits (network.hidden, network.delay); larger shapes would overflow the
   // int weight count before the rows are even counted.
   if (header[1] > 4096 || header[3] > 64)
-    throw InputError(fmt::format("{}: hidden {} or delay {} beyond the limits (hidden <= 4096, "
-                                 "delay <= 64)",
-                                 where(lines[0].first), header[1], header[3]));
+    throw InputError(
+        fmt::format("{}: hidden {} or delay {} beyond the limits (hidden <= 4096, "
+                    "delay <= 64)",
+                    where(lines[0].first), header[1], header[3]));
   if (header.size() == 5 && header[4] != 0 && header[4] != 1)
     throw InputError(fmt::format("{}: the bias field must be 0 or 1", where(lines[0].first)));
   Weights weights;

@@ -312,8 +312,8 @@ Manifest read_manifest_file(const fs::path& path) {
     if (g == cond.config.end()) throw InputError(cwhat + ": config lacks pso.generations");
     const auto gv = to_double(g->second);
     if (!gv || *gv < 0 || *gv != std::floor(*gv) || *gv > 1e8)
-      throw InputError(fmt::format("{}: pso.generations = '{}' is not a count in [0, 1e8]", cwhat,
-                                   g->second));
+      throw InputError(
+          fmt::format("{}: pso.generations = '{}' is not a count in [0, 1e8]", cwhat, g->second));
     cond.generations = static_cast<int>(*gv);
     try {
       cond.world = parse_world(cond.config);

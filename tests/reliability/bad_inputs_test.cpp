@@ -71,7 +71,8 @@ TEST(BadInputs, EveryCaseGetsItsExitStatusAndANamedMessage) {
         word = out.string();
       } else if (word.rfind("{copy:", 0) == 0) {
         const std::string rel = word.substr(6, word.size() - 7);
-        word = copy_to_scratch(kBad / rel, fmt::format("copy{}/{}", index, fs::path(rel).filename().string()))
+        word = copy_to_scratch(kBad / rel,
+                               fmt::format("copy{}/{}", index, fs::path(rel).filename().string()))
                    .string();
       } else if (const auto at = word.find("{bad}"); at != std::string::npos) {
         word.replace(at, 5, kBad.string());
@@ -102,9 +103,9 @@ TEST(BadInputs, EveryCaseGetsItsExitStatusAndANamedMessage) {
 TEST(BadInputs, EveryCorpusFileIsACaseAndSaysWhyItIsBad) {
   std::string all;
   for (const Case& c : load_cases()) all += c.args + "\n";
-  const std::set<std::string> commentless = {
-      "empty.ini",        "whitespace_only.ini", "binary_garbage_with_nul.ini",
-      "binary_garbage_no_nul.ini", "empty.txt"};
+  const std::set<std::string> commentless = {"empty.ini", "whitespace_only.ini",
+                                             "binary_garbage_with_nul.ini",
+                                             "binary_garbage_no_nul.ini", "empty.txt"};
   for (const char* folder : {"config", "stats", "weights"}) {
     int files = 0;
     for (const auto& e : fs::directory_iterator(kBad / folder)) {
@@ -122,8 +123,7 @@ TEST(BadInputs, EveryCorpusFileIsACaseAndSaysWhyItIsBad) {
     if (!e.is_directory()) continue;
     {
       EXPECT_TRUE(fs::exists(e.path() / "WHY.txt")) << e.path();
-      EXPECT_NE(all.find("results/" + e.path().filename().string()), std::string::npos)
-          << e.path();
+      EXPECT_NE(all.find("results/" + e.path().filename().string()), std::string::npos) << e.path();
     }
   }
 }

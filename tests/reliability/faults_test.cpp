@@ -138,8 +138,9 @@ TEST(StudyFaultsLong, KillNineAtRandomMomentsThenResumeGivesIdenticalFiles) {
   int kills = 0;
   for (int round = 0; round < 6; ++round) {
     const bool started = fs::exists(dir / "manifest.json");
-    const V args = started ? V{"study", "--resume", dir.string(), "--threads", "2", "--quiet"}
-                           : V{"study", "--out", dir.string(), "--threads", "2", "--quiet"} + kSlower;
+    const V args = started
+                       ? V{"study", "--resume", dir.string(), "--threads", "2", "--quiet"}
+                       : V{"study", "--out", dir.string(), "--threads", "2", "--quiet"} + kSlower;
     const int ms = delay_ms(rng);
     SCOPED_TRACE(fmt::format("round {}: kill after {} ms", round, ms));
     const Child child = spawn(args, scratch_root() / fmt::format("kill{}.log", round));
@@ -155,7 +156,8 @@ TEST(StudyFaultsLong, KillNineAtRandomMomentsThenResumeGivesIdenticalFiles) {
     EXPECT_TRUE(held_locks(dir).empty()) << held_locks(dir)[0];
     // Every trial marked complete is complete and exactly as in the uninterrupted run.
     for (const fs::path& trial : complete_trial_dirs(dir))
-      for (const char* file : {"summary.json", "generations.csv", "best.weights", "best_path.tsv"}) {
+      for (const char* file :
+           {"summary.json", "generations.csv", "best.weights", "best_path.tsv"}) {
         const std::string rel = fs::relative(trial / file, dir).string();
         ASSERT_TRUE(expected_files.count(rel)) << rel;
         EXPECT_EQ(slurp(trial / file), expected_files.at(rel)) << rel << " after a kill";
@@ -177,8 +179,8 @@ TEST(StudyFaults, OutputPathNamingARegularFileIsRefusedBeforeAnyWork) {
   fs::create_directories(dir);
   const fs::path file = dir / "not_a_folder";
   std::ofstream(file) << "keep me\n";
-  const fs::path results = copy_to_scratch(fs::path(kSource) / "tests/data/results-small",
-                                           "regular_file_results");
+  const fs::path results =
+      copy_to_scratch(fs::path(kSource) / "tests/data/results-small", "regular_file_results");
   const std::vector<V> commands = {
       V{"study", "--out", file.string(), "--quiet"} + kTiny,
       V{"study", "--out", (file / "sub").string(), "--quiet"} + kTiny,

@@ -86,8 +86,7 @@ fs::path folder_with_generations(const std::string& name, const std::string& gen
 TEST(Parsers, ResultsManifestGenerationsAreBoundedAndAllocateNothingByThemselves) {
   const std::string message =
       error_of([] { (void)results::read_results(folder_with_generations("g1", "1e300")); });
-  EXPECT_NE(message.find("pso.generations = '1e300' is not a count in [0, 1e8]"),
-            std::string::npos)
+  EXPECT_NE(message.find("pso.generations = '1e300' is not a count in [0, 1e8]"), std::string::npos)
       << message;
   const auto folder = results::read_results(folder_with_generations("g2", "100000000"));
   ASSERT_EQ(folder.conditions.size(), 1u);

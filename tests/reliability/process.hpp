@@ -46,8 +46,8 @@ inline fs::path scratch(const std::string& name) {
 }
 
 struct SpawnOptions {
-  fs::path cwd;                              // empty: the test's
-  std::optional<rlim_t> file_size_limit;     // RLIMIT_FSIZE in bytes (ulimit -f)
+  fs::path cwd;                           // empty: the test's
+  std::optional<rlim_t> file_size_limit;  // RLIMIT_FSIZE in bytes (ulimit -f)
 };
 
 struct Child {
@@ -107,9 +107,9 @@ struct Result {
 };
 
 // Waits for the child; after `timeout` it is killed with SIGKILL and reported as a hang.
-inline Result wait_for(const Child& child, std::chrono::seconds timeout = std::chrono::seconds(120),
-                       std::chrono::steady_clock::time_point started =
-                           std::chrono::steady_clock::now()) {
+inline Result wait_for(
+    const Child& child, std::chrono::seconds timeout = std::chrono::seconds(120),
+    std::chrono::steady_clock::time_point started = std::chrono::steady_clock::now()) {
   Result r;
   const auto deadline = started + timeout;
   int status = 0;

@@ -221,7 +221,8 @@ TEST(StatsCli, HelpForEverySubcommand) {
 }
 
 TEST(StatsCli, MarkdownHasTheToolPakTables) {
-  const CliRun r = run({"compare", data("a.txt"), data("b.txt"), "--bootstrap", "200", "--seed", "7"});
+  const CliRun r =
+      run({"compare", data("a.txt"), data("b.txt"), "--bootstrap", "200", "--seed", "7"});
   EXPECT_EQ(r.status, 0);
   for (const char* s :
        {"F-Test Two-Sample for Variances", "t-Test: Two-Sample Assuming Equal Variances",
