@@ -8,6 +8,7 @@ add_executable(mightysim
   cmd_stats.cpp
   stats_output.cpp
   cmd_study.cpp
+  cmd_slurm.cpp
 )
 target_link_libraries(mightysim PRIVATE mightysim::lib mightysim::stats mightysim::reports fmt::fmt Boost::program_options nlohmann_json::nlohmann_json)
 target_compile_definitions(mightysim PRIVATE MIGHTYSIM_VERSION="${PROJECT_VERSION}")

@@ -256,6 +256,7 @@ int run_study(const Args& args) {
   provenance.start = utc_now_iso8601();
   provenance.threads = threads;
   provenance.shard = shard.text();
+  provenance.slurm_job = slurm_job_from_environment();
   provenance.program_version = MIGHTYSIM_VERSION;
 
   const bool tty = ::isatty(STDERR_FILENO) == 1;

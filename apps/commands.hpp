@@ -15,5 +15,6 @@ int run_study(const Args& args);
 int run_merge(const Args& args);
 int run_report(const Args& args);
 int run_fitness(const Args& args);
+int run_slurm(const Args& args);
 
 }  // namespace mightysim::cli

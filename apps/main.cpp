@@ -25,6 +25,8 @@ constexpr Command kCommands[] = {
      "run an architecture-comparison study of many seeded trials"},
     {"merge", mightysim::cli::run_merge, "join results folders of separate shards"},
     {"report", mightysim::cli::run_report, "write the Markdown/CSV/SVG report of a results folder"},
+    {"slurm", mightysim::cli::run_slurm,
+     "write (and submit) the Slurm job array of a study and its report job"},
     {"fitness", mightysim::cli::run_fitness, "list the fitness functions and their parameters"},
     {"stats", mightysim::cli::run_stats, "statistics on data files (describe, compare, ...)"},
 };

@@ -8,6 +8,8 @@ add_library(mightysim_lib
   src/network.cpp
   src/parameters.cpp
   src/pso.cpp
+  src/sha256.cpp
+  src/slurm.cpp
   src/study.cpp
   src/study_config.cpp
   src/study_merge.cpp

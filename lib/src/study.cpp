@@ -189,7 +189,10 @@ void prepare_results_folder(const fs::path& dir, const Manifest& manifest) {
     if (!fs::is_directory(dir, ec)) return;
     for (const auto& entry : fs::directory_iterator(dir, ec)) {
       const std::string name = entry.path().filename().string();
-      if (name == "locks" || (!strict && name.rfind("manifest.json.tmp.", 0) == 0)) continue;
+      // slurm/ (the scripts and logs of `mightysim slurm`) is written before any task runs.
+      if (name == "locks" || name == "slurm" ||
+          (!strict && name.rfind("manifest.json.tmp.", 0) == 0))
+        continue;
       throw InputError(
           fmt::format("{}: exists and holds files ({}) but no manifest.json; give a new or empty "
                       "folder",
@@ -286,6 +289,7 @@ std::string provenance_json_line(const Provenance& p) {
   j["host"] = host;
   j["threads"] = p.threads;
   j["shard"] = p.shard;
+  if (!p.slurm_job.empty()) j["slurm_job"] = p.slurm_job;
 #if defined(__clang__)
   j["compiler"] = fmt::format("Clang {}", __clang_version__);
 #elif defined(__GNUC__)
@@ -301,6 +305,16 @@ std::string provenance_json_line(const Provenance& p) {
   j["trial_wall_seconds"] = walls;
   if (!p.inputs.empty()) j["inputs"] = p.inputs;
   return j.dump() + "\n";
+}
+
+std::string slurm_job_from_environment(const std::function<const char*(const char*)>& getenv_fn) {
+  const auto value = [&](const char* name) {
+    const char* v = getenv_fn(name);
+    return std::string(v ? v : "");
+  };
+  if (!value("SLURM_ARRAY_JOB_ID").empty() && !value("SLURM_ARRAY_TASK_ID").empty())
+    return value("SLURM_ARRAY_JOB_ID") + "_" + value("SLURM_ARRAY_TASK_ID");
+  return value("SLURM_JOB_ID");
 }
 
 void append_provenance(const fs::path& dir, const std::string& line) {

@@ -115,6 +115,7 @@ void merge_results(const std::vector<fs::path>& inputs, const fs::path& out,
   p.end = utc_now_iso8601();
   p.threads = 1;
   p.shard = "-";
+  p.slurm_job = slurm_job_from_environment();
   p.program_version = program_version;
   p.status = "complete";
   for (const auto& in : inputs) p.inputs.push_back(in.string());

@@ -104,12 +104,17 @@ struct Provenance {
   std::string start, end;
   int threads = 0;
   std::string shard = "1/1";
+  std::string slurm_job;  // "JOBID_TASK" in a job array, "JOBID" in another job, "" outside Slurm
   std::string program_version;
   std::string status;  // complete, incomplete, interrupted
-  std::vector<std::pair<std::string, double>> trial_wall_seconds;  // "cond/runk" -> seconds
-  std::vector<std::string> inputs;                                 // merge only
+  // The trials this invocation completed (wrote their summary.json): "cond/runk" -> seconds.
+  std::vector<std::pair<std::string, double>> trial_wall_seconds;
+  std::vector<std::string> inputs;  // merge only
 };
 std::string provenance_json_line(const Provenance& provenance);
+// Provenance::slurm_job from SLURM_ARRAY_JOB_ID / SLURM_ARRAY_TASK_ID, or SLURM_JOB_ID.
+std::string slurm_job_from_environment(const std::function<const char*(const char*)>& getenv_fn =
+                                           [](const char* name) { return std::getenv(name); });
 // Appends one line (O_APPEND, one write) under the folder lock.
 void append_provenance(const std::filesystem::path& dir, const std::string& line);
 std::string utc_now_iso8601();

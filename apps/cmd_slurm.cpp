@@ -1,0 +1,248 @@
+// `mightysim slurm`: writes (and with --submit, submits) the Slurm job scripts of a study
+// (lib/src/slurm.cpp, docs/cluster.md).
+#include <fcntl.h>
+#include <fmt/core.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+#include <sstream>
+
+#include "cli_common.hpp"
+#include "mightysim/error.hpp"
+#include "mightysim/io.hpp"
+#include "mightysim/sha256.hpp"
+#include "mightysim/slurm.hpp"
+#include "mightysim/study.hpp"
+
+extern char** environ;
+
+namespace mightysim::cli {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr const char* kUsage =
+    "usage: mightysim slurm --config FILE --out DIR --shards N [--cpus-per-task C] "
+    "[--time HH:MM:SS]\n"
+    "                       [--mem M] [--partition P] [--account A] [--layout shared|separate] "
+    "[--submit]\n\n"
+    "Writes DIR/slurm/study.sbatch, a job array of N tasks (task i runs shard i/N of the study "
+    "with\n"
+    "C threads), and DIR/slurm/report.sbatch, the report once every task succeeded; prints the "
+    "two\n"
+    "sbatch commands, or with --submit runs them and prints the job ids. The scripts hold the "
+    "absolute\n"
+    "paths of this mightysim and of FILE and this binary's SHA-256: a task run with another "
+    "binary\n"
+    "refuses to start (exit 2). Logs go to DIR/slurm/logs/. docs/cluster.md describes the "
+    "workflow.\n";
+
+// The study the config file describes, validated as `mightysim study` would.
+Manifest manifest_of_config(const std::string& path) {
+  po::options_description file_options;
+  add_parameter_options(file_options, model_parameters());
+  add_study_options(file_options);
+  po::variables_map vm;
+  OptionSources sources;
+  parse_config_file(path, file_options, vm, sources);
+  return make_manifest(build_study_settings(vm, sources), build_model_config(vm, sources),
+                       MIGHTYSIM_VERSION);
+}
+
+// A folder the tasks will write (DIR, or a shard folder) must be new or hold this same study.
+void check_folder_holds(const fs::path& dir, const Manifest& manifest, const std::string& config) {
+  std::error_code ec;
+  if (fs::exists(dir, ec) && !fs::is_directory(dir, ec))
+    throw InputError(fmt::format("--out {}: exists and is not a directory", dir.string()));
+  if (!fs::exists(dir / "manifest.json", ec)) return;
+  const Manifest found = read_manifest(dir);
+  if (found.program_version != manifest.program_version)
+    throw InputError(fmt::format(
+        "--out {}: holds a study run by mightysim {}, this is {}; its tasks would be refused: use "
+        "mightysim {} or a new --out",
+        dir.string(), found.program_version, manifest.program_version, found.program_version));
+  if (found.config_hash != manifest.config_hash)
+    throw InputError(fmt::format(
+        "--out {}: holds a different study than --config {} ({}); its tasks would be refused: "
+        "use a new --out, or the config of that study",
+        dir.string(), config, describe_manifest_difference(found, manifest)));
+}
+
+// Runs `sbatch --parsable ARGS...` and returns the job id it prints. Its stderr goes to ours.
+std::string submit(const std::vector<std::string>& args) {
+  std::vector<std::string> full = {"sbatch", "--parsable"};
+  full.insert(full.end(), args.begin(), args.end());
+  std::string command;
+  for (const auto& a : full) command += (command.empty() ? "" : " ") + shell_quote(a);
+  std::vector<char*> argv;
+  for (auto& a : full) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  int pipe_fds[2];
+  if (::pipe2(pipe_fds, O_CLOEXEC) != 0)
+    throw std::runtime_error(fmt::format("pipe: {}", std::strerror(errno)));
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_adddup2(&actions, pipe_fds[1], STDOUT_FILENO);
+  pid_t pid = -1;
+  const int rc = ::posix_spawnp(&pid, "sbatch", &actions, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  ::close(pipe_fds[1]);
+  if (rc != 0) {
+    ::close(pipe_fds[0]);
+    throw InputError(fmt::format(
+        "--submit: cannot run sbatch: {}; is Slurm's client installed and on PATH? Without "
+        "--submit the commands are printed instead",
+        std::strerror(rc)));
+  }
+  std::string output;
+  char buffer[4096];
+  for (ssize_t n; (n = ::read(pipe_fds[0], buffer, sizeof buffer)) != 0;) {
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0) break;
+    output.append(buffer, static_cast<std::size_t>(n));
+  }
+  ::close(pipe_fds[0]);
+  int status = 0;
+  while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+  }
+  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0)
+    throw InputError(fmt::format("--submit: {} failed (exit status {}); its message is above",
+                                 command, WIFEXITED(status) ? WEXITSTATUS(status) : -1));
+  // --parsable prints "JOBID" or "JOBID;CLUSTER".
+  const std::string id = output.substr(0, output.find_first_of(";\n"));
+  if (id.empty() || id.find_first_not_of("0123456789") != std::string::npos)
+    throw InputError(fmt::format("--submit: {} printed '{}', not a job id", command, output));
+  return id;
+}
+
+}  // namespace
+
+int run_slurm(const Args& args) {
+  po::options_description own("slurm options");
+  own.add_options()("help,h", "show this help")("config", po::value<std::string>(),
+                                                "the study's INI file (as for mightysim study)")(
+      "out", po::value<std::string>(), "the results folder the tasks write")(
+      "shards", po::value<std::string>(), "array tasks, one shard of the trials each")(
+      "cpus-per-task", po::value<std::string>(), "CPUs of a task = its --threads (default 1)")(
+      "time", po::value<std::string>(), "time limit of a task, HH:MM:SS or D-HH:MM:SS")(
+      "mem", po::value<std::string>(), "memory of a task, as Slurm's --mem (e.g. 2G)")(
+      "partition", po::value<std::string>(), "Slurm partition")("account", po::value<std::string>(),
+                                                                "Slurm account")(
+      "layout", po::value<std::string>(),
+      "shared (default): every task writes DIR; separate: task i writes DIR/slurm/shards/<i>/ "
+      "and the last job merges them into DIR")("submit", "submit both jobs with sbatch");
+  po::options_description hidden;
+  hidden.add_options()("stray", po::value<std::vector<std::string>>());
+  po::options_description all;
+  all.add(own).add(hidden);
+  po::positional_options_description positional;
+  positional.add("stray", -1);
+  po::variables_map vm;
+  // No abbreviations: --sub is not --submit.
+  const int style = po::command_line_style::default_style & ~po::command_line_style::allow_guessing;
+  po::store(po::command_line_parser(args).options(all).positional(positional).style(style).run(),
+            vm);
+  if (vm.count("help")) {
+    std::ostringstream options;
+    options << own;
+    fmt::print("{}\n{}", kUsage, options.str());
+    return 0;
+  }
+  if (vm.count("stray"))
+    throw InputError(fmt::format("unexpected argument '{}': mightysim slurm takes only options",
+                                 vm["stray"].as<std::vector<std::string>>().front()));
+  for (const char* required : {"config", "out", "shards"})
+    if (!vm.count(required))
+      throw InputError(fmt::format("--{} is required\n{}", required, kUsage));
+  const auto text = [&](const char* key) {
+    return vm.count(key) ? vm[key].as<std::string>() : std::string();
+  };
+
+  const std::string config_arg = text("config");
+  std::error_code ec;
+  if (!fs::is_regular_file(config_arg, ec))
+    throw InputError(fmt::format("--config {}: no such file", config_arg));
+  const Manifest manifest = manifest_of_config(config_arg);
+
+  SlurmJob job;
+  job.config = fs::canonical(config_arg);
+  job.out = fs::absolute(text("out")).lexically_normal();
+  if (job.out.has_parent_path() && !job.out.has_filename()) job.out = job.out.parent_path();
+  job.binary = fs::read_symlink("/proc/self/exe", ec);
+  if (ec) throw std::runtime_error(fmt::format("cannot read /proc/self/exe: {}", ec.message()));
+  job.binary_sha256 = sha256_file_hex(job.binary);
+  job.study_name = manifest.study_name;
+  job.program_version = MIGHTYSIM_VERSION;
+  job.trials = static_cast<int>(manifest.trials.size());
+  job.shards = parse_count("--shards", text("shards"));
+  if (vm.count("cpus-per-task"))
+    job.cpus_per_task = parse_count("--cpus-per-task", text("cpus-per-task"));
+  job.time = text("time");
+  job.mem = text("mem");
+  job.partition = text("partition");
+  job.account = text("account");
+  if (vm.count("layout")) {
+    const std::string layout = text("layout");
+    if (layout == "separate")
+      job.layout = SlurmLayout::separate;
+    else if (layout != "shared")
+      throw InputError(fmt::format("--layout {}: expected shared or separate", layout));
+  }
+  validate_slurm_job(job);
+
+  check_folder_holds(job.out, manifest, config_arg);
+  if (job.layout == SlurmLayout::separate)
+    for (int i = 1; i <= job.shards; ++i)
+      check_folder_holds(slurm_shard_folder(job.out, i), manifest, config_arg);
+  // Scripts written earlier for this folder by another build: results would mix builds.
+  const fs::path study_path = slurm_folder(job.out) / "study.sbatch";
+  const fs::path report_path = slurm_folder(job.out) / "report.sbatch";
+  if (fs::exists(study_path, ec) && fs::exists(job.out / "manifest.json", ec)) {
+    const auto recorded = recorded_binary_sha256(read_file(study_path));
+    if (recorded && *recorded != job.binary_sha256)
+      throw InputError(fmt::format(
+          "--out {}: its trials were run by another mightysim build (SHA-256 {} in {}; this one "
+          "is {}); every shard must run the same build: use that build, or a new --out",
+          job.out.string(), *recorded, study_path.string(), job.binary_sha256));
+  }
+
+  const SlurmScripts scripts = make_slurm_scripts(job);
+  prepare_output_directory(slurm_logs_folder(job.out));
+  write_file_atomically(study_path, scripts.study);
+  write_file_atomically(report_path, scripts.report);
+  const int per_task = (job.trials + job.shards - 1) / job.shards;
+  fmt::print("wrote {} (array of {} tasks: {} trials, up to {} per task, {} CPU{} each)\n",
+             study_path.string(), job.shards, job.trials, per_task, job.cpus_per_task,
+             job.cpus_per_task == 1 ? "" : "s");
+  fmt::print(
+      "wrote {} ({}the report, once every task succeeded)\n", report_path.string(),
+      job.layout == SlurmLayout::separate ? "the merge into " + job.out.string() + ", then " : "");
+  fmt::print("logs: {}/\n", slurm_logs_folder(job.out).string());
+  if (!vm.count("submit")) {
+    fmt::print(
+        "submit with:\n  jid=$(sbatch --parsable {})\n  sbatch --dependency=afterok:$jid {}\n",
+        shell_quote(study_path.string()), shell_quote(report_path.string()));
+    return 0;
+  }
+  std::fflush(stdout);
+  const std::string study_job = submit({study_path.string()});
+  fmt::print("study job: {}\n", study_job);
+  std::fflush(stdout);
+  try {
+    const std::string report_job =
+        submit({fmt::format("--dependency=afterok:{}", study_job), report_path.string()});
+    fmt::print("report job: {}\n", report_job);
+  } catch (const InputError& e) {
+    throw InputError(
+        fmt::format("{}; the study job {} is submitted: submit the report yourself with sbatch "
+                    "--dependency=afterok:{} {}",
+                    e.what(), study_job, study_job, shell_quote(report_path.string())));
+  }
+  return 0;
+}
+
+}  // namespace mightysim::cli
