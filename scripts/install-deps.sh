@@ -14,6 +14,7 @@ packages=(
   libbenchmark-dev           # benchmark executable
   librsvg2-bin               # rsvg-convert: the SVG figure tests render with it
   clang libclang-rt-14-dev   # libFuzzer targets and sanitizer runtime
+  slurm-wlm munge            # a private single-node Slurm for the `slurm` tests (scripts/slurm-local.sh)
 )
 
 missing=()
