@@ -9,3 +9,5 @@ add_subdirectory(study)
 add_subdirectory(reports)
 # Reliability: bad-input corpus, faults (kill -9, failing writes, locks), scale.
 add_subdirectory(reliability)
+# mightysim slurm: the scripts, and (label `slurm`) a real single-node Slurm cluster.
+add_subdirectory(slurm)
