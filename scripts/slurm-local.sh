@@ -38,7 +38,7 @@ running_pid() {
   pid=$(<"$file")
   [[ $pid =~ ^[0-9]+$ ]] || return 1
   [[ -r /proc/$pid/cmdline ]] || return 1
-  cmdline=$(tr '\0' ' ' <"/proc/$pid/cmdline" 2>/dev/null) || return 1
+  cmdline=$(tr '\0' ' ' 2>/dev/null <"/proc/$pid/cmdline") || return 1
   [[ $cmdline == *"$1"* && $cmdline == *"$dir"* ]] || return 1
   echo "$pid"
 }
@@ -77,11 +77,15 @@ no_jobs() { [[ -z $(squeue -h -o %i 2>/dev/null) ]]; }
 # slurmstepd keeps a socket in the spool folder per running step; gone when the job's
 # processes are.
 no_steps() { [[ -z $(find "$dir/spool" -type s 2>/dev/null) ]]; }
-all_stopped() {
-  local d
-  for d in "${daemons[@]}"; do
-    if running_pid "$d" >/dev/null; then return 1; fi
+# Processes other than this script's with our folder in their command line: none once stopped.
+leftovers() {
+  local p cmdline
+  for p in /proc/[0-9]*; do
+    [[ ${p#/proc/} == "$$" || ${p#/proc/} == "$BASHPID" ]] && continue
+    cmdline=$(tr '\0' ' ' 2>/dev/null <"$p/cmdline") || continue
+    [[ $cmdline == *"$dir/"* ]] && echo "${p#/proc/} ($cmdline)"
   done
+  return 0
 }
 
 write_conf() {
@@ -187,8 +191,31 @@ start() {
   echo "export SLURM_CONF=$conf"
 }
 
+# SIGTERM to each daemon named that is running, then waits for them (SIGKILL after
+# wait_seconds, and status 1).
+end_daemons() {
+  local d pid pids=() status=0
+  for d in "$@"; do
+    pid=$(running_pid "$d") || continue
+    kill -TERM "$pid" 2>/dev/null || true
+    pids+=("$d:$pid")
+  done
+  local deadline=$((SECONDS + wait_seconds))
+  for d in "${pids[@]}"; do
+    pid=${d#*:}
+    while kill -0 "$pid" 2>/dev/null && ((SECONDS < deadline)); do sleep 0.1; done
+    if kill -0 "$pid" 2>/dev/null; then
+      say "${d%%:*} (pid $pid) did not end on SIGTERM; sending SIGKILL"
+      kill -KILL "$pid" 2>/dev/null || true
+      status=1
+    fi
+    rm -f "$(pid_file "${d%%:*}")"
+  done
+  return $status
+}
+
 stop() {
-  local d pid status=0
+  local status=0
   if running_pid slurmctld >/dev/null; then
     # Jobs first, so that no job step outlives the daemons.
     scancel --quiet --full --user="$(id -un)" 2>/dev/null || true
@@ -202,18 +229,15 @@ stop() {
     say "job steps still running after ${wait_seconds} s: $(find "$dir/spool" -type s)"
     status=1
   fi
-  for d in "${daemons[@]}"; do
-    pid=$(running_pid "$d") || continue
-    kill -TERM "$pid" 2>/dev/null || true
-    local deadline=$((SECONDS + wait_seconds))
-    while kill -0 "$pid" 2>/dev/null && ((SECONDS < deadline)); do sleep 0.1; done
-    if kill -0 "$pid" 2>/dev/null; then
-      say "$d (pid $pid) did not end on SIGTERM; sending SIGKILL"
-      kill -KILL "$pid" 2>/dev/null || true
-      status=1
-    fi
-    rm -f "$(pid_file "$d")"
-  done
+  # slurmd and slurmctld together (each takes a second or two to shut down), then munged.
+  end_daemons slurmd slurmctld || status=1
+  end_daemons munged || status=1
+  local left
+  left=$(leftovers)
+  if [[ -n $left ]]; then
+    say "still running: $left"
+    status=1
+  fi
   return $status
 }
 
