@@ -61,6 +61,30 @@ bool safe_in_sbatch_line(std::string_view s) {
 
 constexpr const char* kHashVariable = "mightysim_sha256=";
 
+// scancel and the time limit send SIGTERM to every process of a job: mightysim stops cleanly on
+// it (finished trials kept, exit 143) while the script, catching it, waits to say so. (A caught
+// signal is reset to the default in the child; an ignored one would stay ignored.)
+constexpr const char* kTrap =
+    "# SIGTERM (scancel, the time limit) reaches mightysim too, which stops cleanly; this shell "
+    "waits for it.\n"
+    "trap true TERM INT\n"
+    "status=0\n";
+
+// A shell function that tells what to do after a failed step: explain WHO STATUS WHAT, WHAT being
+// how to run the step again.
+constexpr const char* kExplain =
+    "explain() {\n"
+    "  case $2 in\n"
+    "    0) ;;\n"
+    "    2) echo \"mightysim slurm $1: refused (exit 2; the message above names the input at "
+    "fault); fix it, then run $3\" >&2 ;;\n"
+    "    130 | 143) echo \"mightysim slurm $1: stopped by a signal (scancel or the time limit; "
+    "exit $2); finished trials are kept; to continue, run $3\" >&2 ;;\n"
+    "    *) echo \"mightysim slurm $1: failed (exit $2; message above); finished trials are kept; "
+    "once the cause is fixed, run $3\" >&2 ;;\n"
+    "  esac\n"
+    "}\n";
+
 // The lines every script starts its body with: strict bash, the binary and its check.
 std::string binary_check(const SlurmJob& job, const std::string& who) {
   return fmt::format(
@@ -78,9 +102,11 @@ std::string binary_check(const SlurmJob& job, const std::string& who) {
       "script was written for ($mightysim_sha256); run it with that build, or write new scripts "
       "with this one (mightysim slurm) for a new --out folder\" >&2\n"
       "  exit 2\n"
-      "fi\n",
-      fmt::arg("binary", shell_quote(job.binary.string())), fmt::arg("hash_var", kHashVariable),
-      fmt::arg("hash", job.binary_sha256), fmt::arg("config", shell_quote(job.config.string())),
+      "fi\n"
+      "{explain}",
+      fmt::arg("explain", kExplain), fmt::arg("binary", shell_quote(job.binary.string())),
+      fmt::arg("hash_var", kHashVariable), fmt::arg("hash", job.binary_sha256),
+      fmt::arg("config", shell_quote(job.config.string())),
       fmt::arg("out", shell_quote(job.out.string())), fmt::arg("shards", job.shards),
       fmt::arg("who", who));
 }
@@ -170,16 +196,21 @@ SlurmScripts make_slurm_scripts(const SlurmJob& job) {
       "  exit 2\n"
       "fi\n"
       "{folder}"
-      "# The folder decides: resume a study it holds (the config must still be the manifest's), "
-      "or start it.\n"
-      "if [[ -f $folder/manifest.json ]]; then\n"
-      "  exec \"$mightysim\" study --resume \"$folder\" --config \"$config\" --shard "
-      "\"$task/$shards\" --threads {threads} --no-report\n"
-      "fi\n"
-      "exec \"$mightysim\" study --config \"$config\" --out \"$folder\" --shard \"$task/$shards\" "
-      "--threads {threads} --no-report\n",
+      "# The folder decides: resume the study it holds (the config must still be the "
+      "manifest's), or start it.\n"
+      "if [[ -f $folder/manifest.json ]]; then start=(--resume \"$folder\"); else start=(--out "
+      "\"$folder\"); fi\n"
+      "echo \"mightysim slurm task $task of $shards on ${{HOSTNAME:-?}}: mightysim study "
+      "${{start[*]}}\"\n"
+      "{trap}"
+      "\"$mightysim\" study \"${{start[@]}}\" --config \"$config\" --shard \"$task/$shards\" "
+      "--threads {threads} --no-report || status=$?\n"
+      "explain \"task $task\" \"$status\" \"the task again: sbatch --array=$task {study}, and "
+      "the report after it: sbatch --dependency=afterok:<its job id> {report}\"\n"
+      "exit \"$status\"\n",
       fmt::arg("folder", separate ? "folder=$results/slurm/shards/$task\n" : "folder=$results\n"),
-      fmt::arg("threads", job.cpus_per_task));
+      fmt::arg("threads", job.cpus_per_task), fmt::arg("trap", kTrap),
+      fmt::arg("study", shell_quote(study_script)), fmt::arg("report", shell_quote(report_script)));
 
   scripts.report = header;
   scripts.report += fmt::format(
@@ -194,15 +225,21 @@ SlurmScripts make_slurm_scripts(const SlurmJob& job) {
       fmt::arg("name", job.study_name), fmt::arg("resources", resource_lines(job, 1)),
       fmt::arg("logs", logs));
   scripts.report += binary_check(job, "report");
+  scripts.report += kTrap;
   if (separate)
     scripts.report +=
         "if [[ ! -f $results/manifest.json ]]; then\n"
         "  shard_folders=()\n"
         "  for ((i = 1; i <= shards; ++i)); do shard_folders+=(\"$results/slurm/shards/$i\"); "
         "done\n"
-        "  \"$mightysim\" merge \"${shard_folders[@]}\" --out \"$results\"\n"
-        "fi\n";
-  scripts.report += "exec \"$mightysim\" report \"$results\"\n";
+        "  \"$mightysim\" merge \"${shard_folders[@]}\" --out \"$results\" || status=$?\n"
+        "fi\n"
+        "if ((status == 0)); then \"$mightysim\" report \"$results\" || status=$?; fi\n";
+  else
+    scripts.report += "\"$mightysim\" report \"$results\" || status=$?\n";
+  scripts.report += fmt::format("explain report \"$status\" \"it again: sbatch {}\"\n",
+                                shell_quote(report_script));
+  scripts.report += "exit \"$status\"\n";
   return scripts;
 }
 

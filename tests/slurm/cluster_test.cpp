@@ -311,6 +311,15 @@ TEST_F(SlurmCluster, CancelledArrayResubmittedCompletesEachTrialOnce) {
   const auto interrupted = provenance(out_);
   EXPECT_TRUE(std::any_of(interrupted.begin(), interrupted.end(),
                           [](const auto& l) { return l.at("status") == "interrupted"; }));
+  // The log of a task stopped while running says so, and how to continue.
+  int stopped = 0;
+  for (int task = 1; task <= 3; ++task) {
+    const fs::path log = out_ / "slurm" / "logs" / fmt::format("study-{}_{}.out", study, task);
+    stopped += contains(slurp(log), fmt::format("mightysim slurm task {}: stopped by a signal "
+                                                "(scancel or the time limit; exit 143)",
+                                                task));
+  }
+  EXPECT_GE(stopped, 1);
 
   const auto [study2, report2] = resubmit();
   ASSERT_FALSE(HasFailure());
@@ -376,6 +385,13 @@ TEST_F(SlurmCluster, ConfigDifferentFromTheManifestFailsTheTasksAndSkipsTheRepor
     EXPECT_TRUE(contains(text, "mightysim study: error:")) << log << "\n" << text;
     EXPECT_TRUE(contains(text, "differs from the folder's manifest")) << log << "\n" << text;
     EXPECT_TRUE(contains(text, "study.seed")) << log << "\n" << text;
+    EXPECT_TRUE(contains(text, fmt::format("mightysim slurm task {}: refused (exit 2", task)))
+        << log << "\n"
+        << text;
+    EXPECT_TRUE(contains(text, fmt::format("sbatch --array={} {}", task,
+                                           (out_ / "slurm" / "study.sbatch").string())))
+        << log << "\n"
+        << text;
   }
   EXPECT_EQ(slurp(out_ / "manifest.json"), manifest);
   EXPECT_EQ(provenance(out_).size(), 1u) << "a refused task recorded an invocation";

@@ -98,7 +98,7 @@ TEST(SlurmCommand, WritesBothScriptsWithAbsolutePathsTheOptionsAndTheBinaryHash)
   EXPECT_TRUE(contains(report, "\n#SBATCH --cpus-per-task=1\n")) << report;
   EXPECT_TRUE(contains(report, "\n#SBATCH --kill-on-invalid-dep=yes\n")) << report;
   EXPECT_TRUE(contains(report, "\n#SBATCH --partition=batch\n")) << report;
-  EXPECT_TRUE(contains(report, "report \"$results\"\n")) << report;
+  EXPECT_TRUE(contains(report, "\n\"$mightysim\" report \"$results\" || status=$?\n")) << report;
   EXPECT_FALSE(contains(report, "merge")) << report;
 
   EXPECT_TRUE(contains(r.output, "jid=$(sbatch --parsable " + study_script.string() + ")\n"))
@@ -139,9 +139,10 @@ TEST(SlurmCommand, ScriptsRunByBashGiveTheFilesOfOneProcess) {
     EXPECT_EQ(lines.front().at("slurm_job"), "77_1");
     EXPECT_EQ(lines.back().at("command"), "resume");
     EXPECT_EQ(lines.back().at("trials_run"), 0);
-    if (layout == "separate")
+    if (layout == "separate") {
       for (int i = 1; i <= 3; ++i)
         EXPECT_TRUE(fs::exists(slurm / "shards" / std::to_string(i) / "manifest.json")) << i;
+    }
     // Every trial completed by exactly one invocation (the merge copies, it completes nothing).
     const auto counts = completed_trial_counts(provenance(s.out));
     EXPECT_EQ(counts.size(), 9u);
