@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # README command 2: install what is missing, build, and run everything CI checks:
-#   1. the whole test suite on the Release build;
+#   1. the whole test suite on the Release build, with the tests labelled `slurm` (a private
+#      single-node Slurm started and stopped by scripts/slurm-local.sh, about a minute);
 #   2. the suite again under AddressSanitizer + UndefinedBehaviorSanitizer (the `asan` preset),
-#      skipping only the tests labelled `long` (the long end-to-end study runs);
+#      skipping the tests labelled `long` (the long end-to-end study runs) and `slurm`;
 #   3. the bounded fuzz runs: each libFuzzer target for 30 s (label `fuzz`, the `fuzz` preset;
 #      MIGHTYSIM_FUZZ_SECONDS changes the time).
 set -euo pipefail
