@@ -26,9 +26,11 @@ using Clock = std::chrono::steady_clock;
 
 const fs::path kCluster = MIGHTYSIM_SLURM_DIR;
 constexpr auto kWait = std::chrono::seconds(120);
-// Generations of the test study (configs/quick.ini otherwise): 0.8 s a trial on one core here,
-// long enough that a cancellation lands while trials are still running.
-constexpr int kGenerations = 1000;
+// Generations of the test study (configs/quick.ini otherwise): 0.16 s a trial on one core here.
+constexpr int kGenerations = 200;
+// For the cancellation: 0.8 s a trial, so that when 2 trials are complete the other 7 need
+// several seconds more and a scancel surely lands while trials are still running.
+constexpr int kSlowGenerations = 1000;
 
 class ClusterEnvironment : public ::testing::Environment {
  public:
@@ -111,6 +113,9 @@ class SlurmCluster : public ::testing::Test {
     config_ = root_ / "study.ini";
     write_text(config_, quick_config(kGenerations, "slurmtest"));
     out_ = root_ / "results";
+  }
+  void use_generations(int generations) {
+    write_text(config_, quick_config(generations, "slurmtest"));
   }
 
   void TearDown() override {
@@ -201,18 +206,19 @@ class SlurmCluster : public ::testing::Test {
   std::vector<std::string> jobs_;
 };
 
-// One process on the same config: the files every layout must reproduce.
-const fs::path& reference() {
-  static const fs::path dir = [] {
-    const fs::path root = scratch("reference");
-    write_text(root / "study.ini", quick_config(kGenerations, "slurmtest"));
+// One process on the same config: the files every layout must reproduce (made once).
+const fs::path& reference(int generations = kGenerations) {
+  static std::map<int, fs::path> made;
+  if (!made.count(generations)) {
+    const fs::path root = scratch(fmt::format("reference{}", generations));
+    write_text(root / "study.ini", quick_config(generations, "slurmtest"));
     const Result r =
         run_mightysim({"study", "--config", (root / "study.ini").string(), "--out",
                        (root / "results").string(), "--threads", "2", "--quiet", "--no-report"});
     EXPECT_EQ(r.status, 0) << r.output;
-    return root / "results";
-  }();
-  return dir;
+    made[generations] = root / "results";
+  }
+  return made[generations];
 }
 
 // The array on one shared folder, submitted with the two commands `mightysim slurm` prints.
@@ -293,6 +299,7 @@ FileIdentity identity(const fs::path& file) {
 // scancel once 2 trials are complete, then the same scripts again: they resume, run only what
 // is missing, and the folder ends as one process would have written it.
 TEST_F(SlurmCluster, CancelledArrayResubmittedCompletesEachTrialOnce) {
+  use_generations(kSlowGenerations);
   const auto [study, report] = write_and_submit();
   ASSERT_FALSE(HasFailure());
   ASSERT_TRUE(wait_until([&] { return complete_trials(out_).size() >= 2; }))
@@ -326,7 +333,7 @@ TEST_F(SlurmCluster, CancelledArrayResubmittedCompletesEachTrialOnce) {
   wait_finished({study2, report2});
   expect_all(study2, "COMPLETED", "0:0", 3);
   expect_all(report2, "COMPLETED", "0:0", 1);
-  expect_same_results(reference(), out_);
+  expect_same_results(reference(kSlowGenerations), out_);
   EXPECT_TRUE(fs::exists(out_ / "report" / "report.md"));
   // No trial complete before the resubmission was run (or even rewritten) again.
   for (const auto& [trial, id] : summaries)
