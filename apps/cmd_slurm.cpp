@@ -54,22 +54,15 @@ Manifest manifest_of_config(const std::string& path) {
 }
 
 // A folder the tasks will write (DIR, or a shard folder) must be new or hold this same study.
-void check_folder_holds(const fs::path& dir, const Manifest& manifest, const std::string& config) {
+void check_folder_holds(const fs::path& dir, const Manifest& manifest) {
   std::error_code ec;
   if (fs::exists(dir, ec) && !fs::is_directory(dir, ec))
     throw InputError(fmt::format("--out {}: exists and is not a directory", dir.string()));
-  if (!fs::exists(dir / "manifest.json", ec)) return;
-  const Manifest found = read_manifest(dir);
-  if (found.program_version != manifest.program_version)
-    throw InputError(fmt::format(
-        "--out {}: holds a study run by mightysim {}, this is {}; its tasks would be refused: use "
-        "mightysim {} or a new --out",
-        dir.string(), found.program_version, manifest.program_version, found.program_version));
-  if (found.config_hash != manifest.config_hash)
-    throw InputError(fmt::format(
-        "--out {}: holds a different study than --config {} ({}); its tasks would be refused: "
-        "use a new --out, or the config of that study",
-        dir.string(), config, describe_manifest_difference(found, manifest)));
+  try {
+    check_folder_study(dir, manifest);
+  } catch (const InputError& e) {
+    throw InputError(fmt::format("--out {}; its tasks would be refused", e.what()));
+  }
 }
 
 // Runs `sbatch --parsable ARGS...` and returns the job id it prints. Its stderr goes to ours.
@@ -194,10 +187,10 @@ int run_slurm(const Args& args) {
   }
   validate_slurm_job(job);
 
-  check_folder_holds(job.out, manifest, config_arg);
+  check_folder_holds(job.out, manifest);
   if (job.layout == SlurmLayout::separate)
     for (int i = 1; i <= job.shards; ++i)
-      check_folder_holds(slurm_shard_folder(job.out, i), manifest, config_arg);
+      check_folder_holds(slurm_shard_folder(job.out, i), manifest);
   // Scripts written earlier for this folder by another build: results would mix builds.
   const fs::path study_path = slurm_folder(job.out) / "study.sbatch";
   const fs::path report_path = slurm_folder(job.out) / "report.sbatch";

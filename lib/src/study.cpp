@@ -216,6 +216,11 @@ void prepare_results_folder(const fs::path& dir, const Manifest& manifest) {
   }
 }
 
+void check_folder_study(const fs::path& dir, const Manifest& manifest) {
+  std::error_code ec;
+  if (fs::exists(dir / "manifest.json", ec)) check_same_study(dir, read_manifest(dir), manifest);
+}
+
 int rebuild_study_files(const fs::path& dir, const Manifest& manifest) {
   const FileLock lock = FileLock::acquire_blocking(study_lock_path(dir));
   remove_stale_temporaries(dir);

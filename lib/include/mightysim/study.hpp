@@ -94,6 +94,10 @@ std::optional<ShardSpec> shard_from_environment(
 // different study, another program version, or other files but no manifest.
 void prepare_results_folder(const std::filesystem::path& dir, const Manifest& manifest);
 
+// Checks, writing nothing, that DIR holds no manifest or one of this same study and program
+// version; InputError naming DIR and what differs otherwise.
+void check_folder_study(const std::filesystem::path& dir, const Manifest& manifest);
+
 // Rebuilds DIR/study.csv and DIR/paper/ from the complete trials (in manifest order), under the
 // folder lock; returns the number of complete trials.
 int rebuild_study_files(const std::filesystem::path& dir, const Manifest& manifest);
