@@ -205,8 +205,16 @@ int run_slurm(const Args& args) {
 
   const SlurmScripts scripts = make_slurm_scripts(job);
   prepare_output_directory(slurm_logs_folder(job.out));
-  write_file_atomically(study_path, scripts.study);
-  write_file_atomically(report_path, scripts.report);
+  try {
+    write_file_atomically(study_path, scripts.study);
+    write_file_atomically(report_path, scripts.report);
+  } catch (const InputError&) {
+    throw;
+  } catch (const std::runtime_error& e) {
+    // A failed write (disk full, quota, permissions) is exit 1, not bad input.
+    fmt::print(stderr, "mightysim slurm: error: {}; nothing was submitted\n", e.what());
+    return 1;
+  }
   const int per_task = (job.trials + job.shards - 1) / job.shards;
   fmt::print("wrote {} (array of {} tasks: {} trials, up to {} per task, {} CPU{} each)\n",
              study_path.string(), job.shards, job.trials, per_task, job.cpus_per_task,

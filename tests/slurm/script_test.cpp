@@ -286,6 +286,19 @@ TEST(SlurmCommand, RefusesAFolderHoldingAnotherStudyOrAnotherBuildsTrials) {
   EXPECT_EQ(slurp(script), text) << "the refused command rewrote the script";
 }
 
+TEST(SlurmCommand, AFailedWriteExits1NamingTheFile) {
+  const Study s = tiny_study("failed_write");
+  // A directory where the script goes: the rename over it fails.
+  fs::create_directories(s.out / "slurm" / "study.sbatch" / "x");
+  const Result r = run_mightysim(
+      {"slurm", "--config", s.config.string(), "--out", s.out.string(), "--shards", "3"});
+  EXPECT_EQ(r.status, 1) << r.output;
+  EXPECT_TRUE(
+      contains(r.output, "mightysim slurm: error: " + (s.out / "slurm" / "study.sbatch").string()))
+      << r.output;
+  EXPECT_TRUE(contains(r.output, "nothing was submitted")) << r.output;
+}
+
 TEST(SlurmCommand, SubmitWithoutSbatchExits2NamingIt) {
   const Study s = tiny_study("no_sbatch");
   const Result r = run_mightysim({"slurm", "--config", s.config.string(), "--out", s.out.string(),
