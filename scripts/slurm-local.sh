@@ -52,7 +52,8 @@ print_logs() {
   done
 }
 
-port_free() { [[ -z $(ss -Htln "sport = :$1" 2>/dev/null) ]]; }
+# Free when nothing accepts a connection on it (bash's /dev/tcp: no extra package needed).
+port_free() { ! (exec 3<>"/dev/tcp/127.0.0.1/$1") 2>/dev/null; }
 
 free_port_from() {
   local port=$1
@@ -141,7 +142,7 @@ EOF
 
 start() {
   local d missing=()
-  for d in munged mungekey slurmctld slurmd sinfo squeue scancel ss; do
+  for d in munged mungekey slurmctld slurmd sinfo squeue scancel; do
     command -v "$d" >/dev/null || missing+=("$d")
   done
   if ((${#missing[@]})); then
