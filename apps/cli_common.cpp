@@ -64,4 +64,17 @@ void prepare_output_directory(const std::filesystem::path& dir) {
         fmt::format("{}: cannot create the output directory: {}", dir.string(), ec.message()));
 }
 
+reports::ReportOutcome write_folder_report(const std::filesystem::path& dir,
+                                           const reports::ReportOptions& options) {
+  std::error_code ec;
+  if (!std::filesystem::is_directory(dir / "locks", ec))  // not made by `study` (or not one)
+    return reports::write_report(dir, dir / "report", options);
+  reports::ReportOutcome outcome;
+  under_folder_lock(dir, [&] {
+    remove_stale_temporaries(dir / "report");
+    outcome = reports::write_report(dir, dir / "report", options);
+  });
+  return outcome;
+}
+
 }  // namespace mightysim::cli

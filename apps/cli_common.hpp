@@ -7,6 +7,7 @@
 
 #include "commands.hpp"
 #include "mightysim/config_loader.hpp"
+#include "mightysim/reports/report.hpp"
 
 namespace mightysim::cli {
 
@@ -32,5 +33,11 @@ std::string model_command_help(const std::string& usage, const po::options_descr
 // Creates DIR (and parents); InputError when it exists as something other than a directory or
 // cannot be created, before any work starts.
 void prepare_output_directory(const std::filesystem::path& dir);
+
+// Writes the report of the results folder DIR into DIR/report, under DIR's folder lock (a
+// study finishing in another process writes the same report), after removing the temporary
+// files of a report killed partway.
+reports::ReportOutcome write_folder_report(const std::filesystem::path& dir,
+                                           const reports::ReportOptions& options);
 
 }  // namespace mightysim::cli

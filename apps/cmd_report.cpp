@@ -5,6 +5,7 @@
 #include <iostream>
 #include <string>
 
+#include "cli_common.hpp"
 #include "commands.hpp"
 #include "mightysim/error.hpp"
 #include "mightysim/reports/report.hpp"
@@ -38,7 +39,8 @@ int run_report(const Args& args) {
       vm.count("out") ? std::filesystem::path(vm["out"].as<std::string>()) : dir / "report";
   reports::ReportOptions options;
   options.alpha = vm["alpha"].as<double>();
-  const reports::ReportOutcome outcome = reports::write_report(dir, out, options);
+  const reports::ReportOutcome outcome = vm.count("out") ? reports::write_report(dir, out, options)
+                                                         : write_folder_report(dir, options);
   fmt::print("wrote {} files to {} ({} of {} trials complete{})\n", outcome.files.size(),
              out.string(), outcome.trials_complete, outcome.trials_expected,
              outcome.trials_complete < outcome.trials_expected

@@ -44,9 +44,8 @@ void install_stop_handlers() {
 // The report step: once all trials of the study are complete, unless --no-report.
 void maybe_write_report(const fs::path& dir, bool no_report, bool quiet) {
   if (no_report) return;
-  const reports::ReportOutcome outcome = reports::write_report(dir, dir / "report", {});
+  write_folder_report(dir, {});
   if (!quiet) fmt::print("report: {}\n", (dir / "report" / "report.md").string());
-  (void)outcome;
 }
 
 std::string duration_text(double seconds) {

@@ -8,6 +8,7 @@
 
 #include "commands.hpp"
 #include "mightysim/error.hpp"
+#include "mightysim/fault.hpp"
 #include "mightysim/stats/error.hpp"
 
 namespace {
@@ -75,6 +76,7 @@ int main(int argc, char** argv) {
     }
     const mightysim::cli::Args args(argv + 2, argv + argc);
     try {
+      mightysim::fault::check_environment();
       return command.run(args);
     } catch (const mightysim::InputError& e) {
       fmt::print(stderr, "mightysim {}: error: {}\n", first, e.what());

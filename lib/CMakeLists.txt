@@ -1,3 +1,10 @@
+# Fault injection points (MIGHTYSIM_FAULT, docs/reliability.md): below the engine and the
+# reports, which both write results-folder files.
+add_library(mightysim_fault src/fault.cpp)
+add_library(mightysim::fault ALIAS mightysim_fault)
+target_include_directories(mightysim_fault PUBLIC include)
+target_link_libraries(mightysim_fault PRIVATE fmt::fmt)
+
 # The engine: world, robot, controllers, PSO, fitness and the experiment glue.
 add_library(mightysim_lib
   src/config_loader.cpp
@@ -23,7 +30,7 @@ add_library(mightysim_lib
 )
 add_library(mightysim::lib ALIAS mightysim_lib)
 target_include_directories(mightysim_lib PUBLIC include)
-target_link_libraries(mightysim_lib PUBLIC Eigen3::Eigen Boost::program_options fmt::fmt nlohmann_json::nlohmann_json)
+target_link_libraries(mightysim_lib PUBLIC mightysim::fault Eigen3::Eigen Boost::program_options fmt::fmt nlohmann_json::nlohmann_json)
 # GCC 12 reports false "uninitialized" warnings inside its own AVX-512 intrinsics headers when
 # Eigen's packet code is inlined (a known GCC issue); they say nothing about our code.
 set_source_files_properties(src/evaluator.cpp PROPERTIES COMPILE_OPTIONS "-Wno-maybe-uninitialized;-Wno-uninitialized")

@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "mightysim/error.hpp"
+#include "mightysim/fault.hpp"
 
 namespace mightysim {
 
@@ -26,7 +27,8 @@ std::string read_file(const std::filesystem::path& path) {
   return buffer.str();
 }
 
-void write_file_atomically(const std::filesystem::path& path, const std::string& content) {
+void write_file_atomically(const std::filesystem::path& path, const std::string& content,
+                           std::string_view fault_point) {
   const std::string tmp = path.string() + fmt::format(".tmp.{}", ::getpid());
   const auto fail = [&](const char* what) {
     const std::string reason = std::strerror(errno);
@@ -50,7 +52,9 @@ void write_file_atomically(const std::filesystem::path& path, const std::string&
     fail("flushing");
   }
   if (::close(fd) != 0) fail("closing");
+  fault::reach(fault_point, "tmp");
   if (::rename(tmp.c_str(), path.c_str()) != 0) fail("renaming");
+  fault::reach(fault_point, "renamed");
 }
 
 }  // namespace mightysim

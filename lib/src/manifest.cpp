@@ -157,7 +157,7 @@ Manifest read_manifest(const std::filesystem::path& dir) {
 }
 
 void write_manifest(const std::filesystem::path& dir, const Manifest& manifest) {
-  write_file_atomically(dir / "manifest.json", manifest_json(manifest));
+  write_file_atomically(dir / "manifest.json", manifest_json(manifest), "manifest");
 }
 
 ModelConfig config_from_canonical(const std::map<std::string, std::string>& values,

@@ -18,6 +18,7 @@
 #include <thread>
 
 #include "mightysim/error.hpp"
+#include "mightysim/fault.hpp"
 #include "mightysim/io.hpp"
 #include "mightysim/training.hpp"
 #include "mightysim/trial_files.hpp"
@@ -82,11 +83,14 @@ fs::path trial_lock_path(const fs::path& dir, const ManifestTrial& t) {
 }
 
 // Writes a large file (study.csv) piece by piece into a temporary file, then renames it, so
-// memory stays bounded and readers never see a half-written file.
+// memory stays bounded and readers never see a half-written file. Fault points: those of
+// write_file_atomically (FAULT_POINT.tmp, FAULT_POINT.renamed).
 class StreamingFile {
  public:
-  explicit StreamingFile(fs::path path)
-      : path_(std::move(path)), tmp_(path_.string() + fmt::format(".tmp.{}", ::getpid())) {
+  StreamingFile(fs::path path, std::string_view fault_point)
+      : path_(std::move(path)),
+        tmp_(path_.string() + fmt::format(".tmp.{}", ::getpid())),
+        fault_point_(fault_point) {
     file_ = std::fopen(tmp_.c_str(), "wb");
     if (!file_) system_error("cannot create a temporary file", tmp_);
   }
@@ -106,23 +110,31 @@ class StreamingFile {
     const int rc = std::fclose(file_);
     file_ = nullptr;
     if (rc != 0) system_error("close failed", tmp_);
+    fault::reach(fault_point_, "tmp");
     if (::rename(tmp_.c_str(), path_.c_str()) != 0) system_error("rename failed", path_);
+    fault::reach(fault_point_, "renamed");
   }
 
  private:
   fs::path path_, tmp_;
+  std::string_view fault_point_;
   std::FILE* file_ = nullptr;
 };
+
+}  // namespace
 
 // Temporary files left by a process killed while writing (`NAME.tmp.PID`).
 void remove_stale_temporaries(const fs::path& dir) {
   std::error_code ec;
   if (!fs::is_directory(dir, ec)) return;
-  for (const auto& entry : fs::directory_iterator(dir, ec))
-    if (entry.is_regular_file(ec) &&
-        entry.path().filename().string().find(".tmp.") != std::string::npos)
-      fs::remove(entry.path(), ec);
+  for (auto it = fs::directory_iterator(dir, ec); !ec && it != fs::directory_iterator();
+       it.increment(ec))
+    if (it->is_regular_file(ec) &&
+        it->path().filename().string().find(".tmp.") != std::string::npos)
+      fs::remove(it->path(), ec);
 }
+
+namespace {
 
 void check_same_study(const fs::path& dir, const Manifest& found, const Manifest& expected) {
   if (found.program_version != expected.program_version)
@@ -176,34 +188,48 @@ std::string trial_key(const ManifestTrial& t) {
 
 }  // namespace
 
+namespace {
+
+// A folder that holds something else is refused before anything is written into it. The check
+// takes no lock (it must not create locks/ in a foreign folder), so other processes of this
+// study may be creating it meanwhile: they create locks/, then manifest.json.tmp.PID, then
+// rename manifest.json into place, and only then anything else. So an entry other than those
+// is foreign only when manifest.json is still missing after the entry was seen; a manifest that
+// appeared meanwhile is checked as any existing one. `strict` (under the folder lock, where no
+// one is writing the manifest) refuses a leftover manifest.json.tmp.PID too.
+void check_folder(const fs::path& dir, const Manifest& manifest, bool strict) {
+  std::error_code ec;
+  const fs::path manifest_path = dir / "manifest.json";
+  if (fs::exists(manifest_path, ec)) return check_same_study(dir, read_manifest(dir), manifest);
+  if (!strict) fault::reach("folder.precheck");
+  if (!fs::is_directory(dir, ec)) return;
+  for (auto it = fs::directory_iterator(dir, ec); !ec && it != fs::directory_iterator();
+       it.increment(ec)) {
+    const std::string name = it->path().filename().string();
+    if (name == "locks" || (!strict && name.rfind("manifest.json.tmp.", 0) == 0)) continue;
+    if (fs::exists(manifest_path, ec)) return check_same_study(dir, read_manifest(dir), manifest);
+    throw InputError(
+        fmt::format("{}: exists and holds files ({}) but no manifest.json; give a new or empty "
+                    "folder",
+                    dir.string(), name));
+  }
+}
+
+}  // namespace
+
 void prepare_results_folder(const fs::path& dir, const Manifest& manifest) {
   std::error_code ec;
   if (fs::exists(dir, ec) && !fs::is_directory(dir, ec))
     throw InputError(fmt::format("{}: exists and is not a directory", dir.string()));
-  // A folder that holds something else is refused before anything is written to it. Another
-  // process may be creating this study right now (its locks/ and manifest.json.tmp.PID), so
-  // the strict check is repeated under the folder lock.
-  const auto check = [&](bool strict) {
-    if (fs::exists(dir / "manifest.json", ec))
-      return check_same_study(dir, read_manifest(dir), manifest);
-    if (!fs::is_directory(dir, ec)) return;
-    for (const auto& entry : fs::directory_iterator(dir, ec)) {
-      const std::string name = entry.path().filename().string();
-      if (name == "locks" || (!strict && name.rfind("manifest.json.tmp.", 0) == 0)) continue;
-      throw InputError(
-          fmt::format("{}: exists and holds files ({}) but no manifest.json; give a new or empty "
-                      "folder",
-                      dir.string(), name));
-    }
-  };
-  check(false);
+  check_folder(dir, manifest, false);
+  fault::reach("folder.checked");
   fs::create_directories(dir / "locks", ec);
   if (ec)
     throw InputError(
         fmt::format("{}: cannot create the results folder: {}", dir.string(), ec.message()));
   const FileLock lock = FileLock::acquire_blocking(study_lock_path(dir));
   remove_stale_temporaries(dir);  // a manifest.json.tmp.PID of a killed process
-  check(true);
+  check_folder(dir, manifest, true);
   if (!fs::exists(dir / "manifest.json", ec)) write_manifest(dir, manifest);
   for (const auto& c : manifest.conditions) fs::create_directories(dir / "locks" / c.name);
   for (const auto& t : manifest.trials) {
@@ -211,12 +237,13 @@ void prepare_results_folder(const fs::path& dir, const Manifest& manifest) {
     if (fd < 0) system_error("cannot create the lock file", trial_lock_path(dir, t));
     ::close(fd);
   }
+  fault::reach("locks.created");
 }
 
 int rebuild_study_files(const fs::path& dir, const Manifest& manifest) {
   const FileLock lock = FileLock::acquire_blocking(study_lock_path(dir));
   remove_stale_temporaries(dir);
-  StreamingFile csv(dir / "study.csv");
+  StreamingFile csv(dir / "study.csv", "study_csv");
   csv.write(
       "condition,run,generation,gbest_fitness,gbest_coverage,gbest_charge,population_mean,"
       "population_best\n");
@@ -250,15 +277,23 @@ int rebuild_study_files(const fs::path& dir, const Manifest& manifest) {
         fitness_lines += '\n';
         pos = end + 1;
       }
+      fault::reach("study_csv.partial");
       fs::create_directories(paper);
-      write_file_atomically(paper / fmt::format("run{}d{}.txt", k, delay), fitness_lines);
+      write_file_atomically(paper / fmt::format("run{}d{}.txt", k, delay), fitness_lines,
+                            "paper.fitness");
       const fs::path path_file = trial / "best_path.tsv";
       write_file_atomically(paper / fmt::format("r{}besthist{}.txt", k, delay),
-                            format_paper_path(parse_best_path(read_file(path_file), path_file)));
+                            format_paper_path(parse_best_path(read_file(path_file), path_file)),
+                            "paper.path");
     }
   }
   csv.commit();
   return complete;
+}
+
+void under_folder_lock(const fs::path& dir, const std::function<void()>& work) {
+  const FileLock lock = FileLock::acquire_blocking(study_lock_path(dir));
+  work();
 }
 
 std::string utc_now_iso8601() {
@@ -315,6 +350,7 @@ void append_provenance(const fs::path& dir, const std::string& line) {
   ::close(fd);
   errno = saved;
   if (n != static_cast<ssize_t>(line.size())) system_error("append failed", path);
+  fault::reach("provenance.appended");
 }
 
 // ---- the runner ----
@@ -386,6 +422,7 @@ StudyOutcome run_trials(const fs::path& dir, const Manifest& manifest, const Run
       const fs::path trial = trial_directory(dir, t.condition, t.run);
       fs::remove_all(trial);
       fs::create_directories(trial);
+      fault::reach("trial.started");
       group.push_back(index);
     }
     if (group.empty()) return;
@@ -412,6 +449,10 @@ StudyOutcome run_trials(const fs::path& dir, const Manifest& manifest, const Run
     }
   };
   const auto run_one = [&](std::size_t index) { run_group({index}); };
+  const auto cancel_requested = [&] {
+    if (options.cancel && options.cancel->load()) stop = true;
+    return stop.load();
+  };
   const std::size_t group_size = static_cast<std::size_t>(std::max(1, options.group_size));
 
   const int threads =
@@ -421,7 +462,9 @@ StudyOutcome run_trials(const fs::path& dir, const Manifest& manifest, const Run
     try {
       // First pass: every trial nobody else holds, taken up to group_size at a time from
       // one condition (todo is in manifest order, so a condition's trials are contiguous).
-      while (!stop) {
+      // A stop signal is seen here too, not only by the polling thread: no new group starts
+      // once it has been delivered.
+      while (!stop && !cancel_requested()) {
         std::vector<std::size_t> group;
         std::vector<FileLock> locks;
         {

@@ -6,6 +6,7 @@
 #include "mightysim/error.hpp"
 #include "mightysim/io.hpp"
 #include "mightysim/study.hpp"
+#include "mightysim/trial_files.hpp"
 
 namespace mightysim {
 
@@ -99,8 +100,8 @@ void merge_results(const std::vector<fs::path>& inputs, const fs::path& out,
     const fs::path to = trial_directory(out, trial.condition, trial.run);
     fs::create_directories(to);
     // summary.json last: it marks the trial complete.
-    for (const char* name : {"generations.csv", "best.weights", "best_path.tsv", "summary.json"})
-      write_file_atomically(to / name, read_file(from / name));
+    for (const TrialFile& file : kTrialFiles)
+      write_file_atomically(to / file.name, read_file(from / file.name), file.fault_point);
   }
   // The inputs' provenance lines come along (they hold the trials' wall times), then ours.
   for (const auto& in : inputs) {

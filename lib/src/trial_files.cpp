@@ -24,10 +24,12 @@ std::string trial_summary_json(const ModelConfig& config, const TrainingResult& 
 
 void write_trial_files(const std::filesystem::path& dir, const ModelConfig& config,
                        const TrainingResult& result, const std::string& generations_csv) {
-  write_file_atomically(dir / "generations.csv", generations_csv);
-  write_weights(dir / "best.weights", result.best);
-  write_file_atomically(dir / "best_path.tsv", format_best_path(result.best_path));
-  write_file_atomically(dir / "summary.json", trial_summary_json(config, result));
+  const std::string contents[] = {generations_csv, format_weights(result.best),
+                                  format_best_path(result.best_path),
+                                  trial_summary_json(config, result)};
+  static_assert(std::size(contents) == std::size(kTrialFiles));
+  for (std::size_t i = 0; i < std::size(kTrialFiles); ++i)
+    write_file_atomically(dir / kTrialFiles[i].name, contents[i], kTrialFiles[i].fault_point);
 }
 
 }  // namespace mightysim

@@ -15,6 +15,7 @@
 #include <system_error>
 
 #include "mightysim/error.hpp"
+#include "mightysim/fault.hpp"
 #include "mightysim/reports/plot.hpp"
 #include "mightysim/results_reader.hpp"
 #include "mightysim/stats/compare.hpp"
@@ -149,6 +150,7 @@ class Writer {
       out.flush();
       if (!out) throw std::runtime_error(fmt::format("{}: cannot be written", tmp.string()));
     }
+    fault::reach("report.tmp");
     std::error_code ec;
     fs::rename(tmp, path, ec);
     if (ec) {
@@ -156,6 +158,7 @@ class Writer {
       fs::remove(tmp, ec);
       throw std::runtime_error(fmt::format("{}: cannot be written: {}", path.string(), reason));
     }
+    fault::reach("report.renamed");
     outcome_.files.push_back(name);
   }
   void write(const std::string& name, const Csv& csv) { write(name, csv.text()); }

@@ -98,6 +98,15 @@ void prepare_results_folder(const std::filesystem::path& dir, const Manifest& ma
 // folder lock; returns the number of complete trials.
 int rebuild_study_files(const std::filesystem::path& dir, const Manifest& manifest);
 
+// Removes the temporary files (`NAME.tmp.PID`) that a process killed while writing left in
+// `folder` (not in its subfolders). Only safe where no live process writes into `folder`: under
+// the folder lock, for the folders written under it.
+void remove_stale_temporaries(const std::filesystem::path& folder);
+
+// Runs `work` holding DIR's folder lock (locks/study.lock, which serialises the manifest's
+// creation, the rebuild of study.csv and paper/, provenance appends and the study's report).
+void under_folder_lock(const std::filesystem::path& dir, const std::function<void()>& work);
+
 // One invocation's line of provenance.jsonl (never used for results).
 struct Provenance {
   std::string command;  // study, resume, merge

@@ -7,6 +7,17 @@
 
 namespace mightysim {
 
+// The files of a complete trial, in the order they are written (summary.json last: its presence
+// marks the trial complete), with each one's fault injection point (mightysim/fault.hpp).
+struct TrialFile {
+  const char* name;
+  const char* fault_point;
+};
+inline constexpr TrialFile kTrialFiles[] = {{"generations.csv", "trial.generations"},
+                                            {"best.weights", "trial.weights"},
+                                            {"best_path.tsv", "trial.path"},
+                                            {"summary.json", "trial.summary"}};
+
 // summary.json of a trial: seed, final fitness and its components, steps (no wall times).
 std::string trial_summary_json(const ModelConfig& config, const TrainingResult& result);
 
