@@ -1,4 +1,39 @@
 include(GoogleTest)
+
+# main() of every test program: GoogleTest's, where a failed SetUpTestSuite fails the suite's
+# tests instead of skipping them (support/gtest_main.cpp).
+add_library(mightysim_gtest_main STATIC support/gtest_main.cpp)
+add_library(mightysim::gtest_main ALIAS mightysim_gtest_main)
+target_link_libraries(mightysim_gtest_main PUBLIC GTest::gtest)
+
+# tests/support: running the real binary as a child process and checking results folders
+# (tests/study, tests/reliability).
+add_library(mightysim_test_support INTERFACE)
+target_include_directories(mightysim_test_support INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/support)
+target_link_libraries(mightysim_test_support INTERFACE GTest::gtest fmt::fmt)
+target_compile_definitions(mightysim_test_support INTERFACE
+                           MIGHTYSIM_BINARY="$<TARGET_FILE:mightysim>"
+                           MIGHTYSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# Registers the tests of TARGET matching the GoogleTest FILTER with LABELS (a list, may be
+# empty) and TIMEOUT seconds. Labels: `long` (whole studies, seconds to minutes), `concurrency`
+# (study runner, locks, shards, resume, fault injection: also run under ThreadSanitizer),
+# `release-only` (not in the sanitizer passes). scripts/test.sh says which pass runs what.
+function(mightysim_add_tests target filter labels timeout)
+  string(MAKE_C_IDENTIFIER "${target}_${filter}" list)
+  gtest_discover_tests(${target} TEST_FILTER "${filter}" TEST_LIST ${list} DISCOVERY_TIMEOUT 60
+                       NO_PRETTY_VALUES
+                       PROPERTIES TIMEOUT ${timeout})
+  if(labels)
+    # gtest_discover_tests flattens a list given in PROPERTIES (LABELS "a;b" becomes LABELS a
+    # and a property b), so the labels are set by a script CTest reads after the tests' list.
+    set(script "${CMAKE_CURRENT_BINARY_DIR}/${list}_labels.cmake")
+    file(WRITE "${script}"
+         "if(${list})\n  set_tests_properties(\${${list}} PROPERTIES LABELS \"${labels}\")\nendif()\n")
+    set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES "${script}")
+  endif()
+endfunction()
+
 # Unit tests of lib/ (engine).
 add_subdirectory(lib)
 # Unit tests of stats/ (statistics library and its CLI).
@@ -7,5 +42,5 @@ add_subdirectory(stats)
 add_subdirectory(study)
 # Reports: Markdown, CSV, SVG.
 add_subdirectory(reports)
-# Reliability: bad-input corpus, faults (kill -9, failing writes, locks), scale.
+# Reliability: bad-input corpus, faults (fault injection, kill -9, failing writes, locks), scale.
 add_subdirectory(reliability)

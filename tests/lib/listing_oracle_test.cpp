@@ -1,12 +1,14 @@
-// The listing profile against the listing itself: ../shared/oracle/listing/replay runs the
-// paper's Appendix A code on one weights file. Random weight files for delays 0, 1, 2 and scales
-// 1, 3, 10 must give the same fitness and components under configs/listing.ini, and the same
-// path to 1e-9 for at least the first 300 steps (docs/reproduction.md reports how far it agrees).
+// The listing profile against the listing itself: the listing's replay (MIGHTYSIM_ORACLE_DIR,
+// by default ../shared/oracle/listing) runs the paper's Appendix A code on one weights file.
+// Random weight files for delays 0, 1, 2 and scales 1, 3, 10 must give the same fitness and
+// components under configs/listing.ini, and the same path to 1e-9 for at least the first 300 steps
+// (docs/reproduction.md reports how far it agrees).
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -54,9 +56,24 @@ std::vector<std::pair<double, double>> read_path(const fs::path& file, bool head
 
 class ListingOracle : public ::testing::Test {
  protected:
+  // The listing's folder: MIGHTYSIM_ORACLE_DIR (.ci/run sets it), by default
+  // ../shared/oracle/listing beside the source tree. Set but missing is a failure; the test
+  // skips only when the variable is unset and the default is missing (a clone outside this
+  // project's CI; tests/allowed-skips.txt).
   static void SetUpTestSuite() {
-    const fs::path source = fs::path(MIGHTYSIM_SOURCE_DIR) / ".." / "shared" / "oracle" / "listing";
-    if (!fs::exists(source / "Makefile")) return;
+    const char* given = std::getenv("MIGHTYSIM_ORACLE_DIR");
+    const fs::path source =
+        given ? fs::path(given)
+              : fs::path(MIGHTYSIM_SOURCE_DIR) / ".." / "shared" / "oracle" / "listing";
+    if (!fs::exists(source / "Makefile")) {
+      if (given)
+        setup_error_ = "MIGHTYSIM_ORACLE_DIR=" + source.string() + " holds no Makefile";
+      else
+        skip_reason_ = source.string() +
+                       " is not beside the checkout and MIGHTYSIM_ORACLE_DIR "
+                       "is unset";
+      return;
+    }
     work_ = fs::temp_directory_path() / ("mightysim_oracle_" + std::to_string(::getpid()));
     fs::create_directories(work_);
     int status = -1;
@@ -65,18 +82,18 @@ class ListingOracle : public ::testing::Test {
     if (status == 0)
       replay_ = work_ / "replay";
     else
-      build_log_ = log;
+      setup_error_ = "building replay failed:\n" + log;
   }
   static void TearDownTestSuite() {
     if (!work_.empty()) fs::remove_all(work_);
   }
   static inline fs::path work_, replay_;
-  static inline std::string build_log_;
+  static inline std::string setup_error_, skip_reason_;
 };
 
 TEST_F(ListingOracle, EvaluateAgreesWithTheListingOnFitnessAndPath) {
-  if (work_.empty()) GTEST_SKIP() << "../shared/oracle/listing is not beside the checkout";
-  ASSERT_FALSE(replay_.empty()) << "building replay failed:\n" << build_log_;
+  ASSERT_EQ(setup_error_, "");
+  if (!skip_reason_.empty()) GTEST_SKIP() << skip_reason_;
   const std::string ours = std::string(MIGHTYSIM_BIN) + " evaluate --config '" +
                            (fs::path(MIGHTYSIM_SOURCE_DIR) / "configs" / "listing.ini").string() +
                            "'";

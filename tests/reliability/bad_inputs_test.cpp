@@ -9,7 +9,7 @@
 
 namespace {
 
-using namespace mightysim::reliability;
+using namespace mightysim::test_support;
 
 const fs::path kBad = fs::path(kSource) / "tests" / "data" / "bad";
 
@@ -47,15 +47,6 @@ std::vector<Case> load_cases() {
   }
   return cases;
 }
-
-class ScratchCleanup : public ::testing::Environment {
- public:
-  void TearDown() override {
-    std::error_code ec;
-    fs::remove_all(scratch_root(), ec);
-  }
-};
-const auto* const kCleanup = ::testing::AddGlobalTestEnvironment(new ScratchCleanup);
 
 TEST(BadInputs, EveryCaseGetsItsExitStatusAndANamedMessage) {
   const std::vector<Case> cases = load_cases();

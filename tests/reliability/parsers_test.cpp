@@ -25,19 +25,10 @@ std::string error_of(const std::function<void()>& f) {
   return "(no InputError)";
 }
 
-class ScratchCleanup : public ::testing::Environment {
- public:
-  void TearDown() override {
-    std::error_code ec;
-    fs::remove_all(reliability::scratch_root(), ec);
-  }
-};
-const auto* const kCleanup = ::testing::AddGlobalTestEnvironment(new ScratchCleanup);
-
 // Control bytes (an ESC sequence here) used to reach the terminal through Boost's
 // "invalid line" message; they are refused as "not a text file" with the line.
 TEST(Parsers, ConfigWithControlBytesIsNotAText) {
-  const fs::path dir = reliability::scratch("control_bytes");
+  const fs::path dir = test_support::scratch("control_bytes");
   fs::create_directories(dir);
   const fs::path path = dir / "escape.ini";
   std::ofstream(path) << "[pso]\n\x1b[2J w = 0.5\n";
@@ -68,7 +59,7 @@ TEST(Parsers, WeightsHeaderBeyondTheModelLimitsIsRefusedAtLineOne) {
 }
 
 fs::path folder_with_generations(const std::string& name, const std::string& generations) {
-  const fs::path dir = reliability::scratch(name);
+  const fs::path dir = test_support::scratch(name);
   fs::create_directories(dir);
   std::ofstream(dir / "manifest.json")
       << R"({"format": "mightysim-results/1", "program_version": "0.1.0",

@@ -8,17 +8,8 @@
 
 namespace {
 
-using namespace mightysim::reliability;
+using namespace mightysim::test_support;
 using V = std::vector<std::string>;
-
-class ScratchCleanup : public ::testing::Environment {
- public:
-  void TearDown() override {
-    std::error_code ec;
-    fs::remove_all(scratch_root(), ec);
-  }
-};
-const auto* const kCleanup = ::testing::AddGlobalTestEnvironment(new ScratchCleanup);
 
 const V kBudgets = {"--fitness.coverage_steps", "200", "--fitness.charge_steps", "200"};
 

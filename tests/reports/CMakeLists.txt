@@ -7,7 +7,7 @@ add_executable(reports_tests
   test_support.cpp
 )
 target_link_libraries(reports_tests PRIVATE mightysim::reports mightysim::results mightysim::stats fmt::fmt
-                                            nlohmann_json::nlohmann_json ZLIB::ZLIB GTest::gtest_main)
+                                            nlohmann_json::nlohmann_json ZLIB::ZLIB mightysim::gtest_main)
 target_compile_definitions(reports_tests PRIVATE MIGHTYSIM_EXE="$<TARGET_FILE:mightysim>"
                                                  MIGHTYSIM_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/data")
 add_dependencies(reports_tests mightysim)

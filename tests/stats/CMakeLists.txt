@@ -11,12 +11,12 @@ add_executable(stats_unit_tests
   two_sample_test.cpp
 )
 target_include_directories(stats_unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(stats_unit_tests PRIVATE mightysim::stats GTest::gtest_main)
+target_link_libraries(stats_unit_tests PRIVATE mightysim::stats mightysim::gtest_main)
 gtest_discover_tests(stats_unit_tests)
 
 if(TARGET mightysim)
   add_executable(stats_cli_tests cli_test.cpp)
-  target_link_libraries(stats_cli_tests PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json)
+  target_link_libraries(stats_cli_tests PRIVATE mightysim::gtest_main nlohmann_json::nlohmann_json)
   target_compile_definitions(stats_cli_tests PRIVATE
     MIGHTYSIM_BIN="$<TARGET_FILE:mightysim>"
     STATS_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")

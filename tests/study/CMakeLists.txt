@@ -1,14 +1,13 @@
 # Study runner tests. Unit tests go through the library; the CLI tests run the built binary as
-# separate processes (kill -9, concurrent runs, shards). Those with "Long" in their suite name
-# run whole tiny studies and carry the label `long` (the sanitizer pass skips it).
+# separate processes (kill -9 at fault injection points, concurrent runs, shards). Those with
+# "Long" in their suite name run whole tiny studies: labels `long` and `concurrency`.
 add_executable(study_config_tests study_config_test.cpp)
-target_link_libraries(study_config_tests PRIVATE mightysim::lib GTest::gtest_main)
+target_link_libraries(study_config_tests PRIVATE mightysim::lib mightysim::gtest_main)
 gtest_discover_tests(study_config_tests)
 
 add_executable(study_cli_tests study_cli_test.cpp)
-target_link_libraries(study_cli_tests PRIVATE GTest::gtest_main fmt::fmt nlohmann_json::nlohmann_json)
-target_compile_definitions(study_cli_tests PRIVATE MIGHTYSIM_BINARY="$<TARGET_FILE:mightysim>"
-                                                   MIGHTYSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(study_cli_tests PRIVATE mightysim_test_support mightysim::gtest_main
+                                              nlohmann_json::nlohmann_json)
 add_dependencies(study_cli_tests mightysim)
-gtest_discover_tests(study_cli_tests TEST_FILTER "StudyCli.*")
-gtest_discover_tests(study_cli_tests TEST_FILTER "StudyCliLong.*" PROPERTIES LABELS long)
+mightysim_add_tests(study_cli_tests "StudyCli.*" "" 600)
+mightysim_add_tests(study_cli_tests "StudyCliLong.*" "long;concurrency" 1800)

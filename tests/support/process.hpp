@@ -1,14 +1,18 @@
 #pragma once
-// Runs the real mightysim binary as a child process for the reliability tests: with a timeout
-// (a hang is killed and reported), optional resource limits (RLIMIT_FSIZE), and the child's
-// exit status, signal, core-dump flag, peak resident memory (wait4) and wall time.
+// Runs the real mightysim binary as a child process for the end-to-end tests (tests/study,
+// tests/reliability): with a timeout (a hang is killed and reported), extra environment
+// variables (MIGHTYSIM_FAULT), optional resource limits (RLIMIT_FSIZE), and the child's exit
+// status, signal, core-dump flag, peak resident memory (wait4) and wall time. Scratch folders
+// live under scratch_root(), removed when the test program ends.
 #include <fcntl.h>
 #include <fmt/core.h>
+#include <gtest/gtest.h>
 #include <signal.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <atomic>
 #include <chrono>
 #include <filesystem>
 #include <fstream>
@@ -20,7 +24,7 @@
 
 extern char** environ;
 
-namespace mightysim::reliability {
+namespace mightysim::test_support {
 
 namespace fs = std::filesystem;
 
@@ -36,8 +40,17 @@ inline std::string slurp(const fs::path& p) {
 
 // A scratch folder of this test process, removed by ScratchCleanup at the end.
 inline fs::path scratch_root() {
-  return fs::temp_directory_path() / fmt::format("mightysim_reliability_{}", ::getpid());
+  return fs::temp_directory_path() / fmt::format("mightysim_test_{}", ::getpid());
 }
+class ScratchCleanup : public ::testing::Environment {
+ public:
+  void TearDown() override {
+    std::error_code ec;
+    fs::remove_all(scratch_root(), ec);
+  }
+};
+inline const auto* const kScratchCleanup = ::testing::AddGlobalTestEnvironment(new ScratchCleanup);
+
 inline fs::path scratch(const std::string& name) {
   const fs::path dir = scratch_root() / name;
   fs::remove_all(dir);
@@ -48,6 +61,7 @@ inline fs::path scratch(const std::string& name) {
 struct SpawnOptions {
   fs::path cwd;                           // empty: the test's
   std::optional<rlim_t> file_size_limit;  // RLIMIT_FSIZE in bytes (ulimit -f)
+  std::vector<std::string> env;           // NAME=VALUE added to the environment
 };
 
 struct Child {
@@ -57,6 +71,7 @@ struct Child {
 
 // Starts `mightysim ARGS...` with stdout and stderr into `log`. SIGXFSZ and SIGPIPE get their
 // default action in the child, as under a plain shell, so the program has to deal with them.
+// The test's own SLURM_* and MIGHTYSIM_FAULT variables are not passed on.
 inline Child spawn(const std::vector<std::string>& args, const fs::path& log,
                    const SpawnOptions& options = {}) {
   std::vector<std::string> full = {kBinary};
@@ -64,9 +79,12 @@ inline Child spawn(const std::vector<std::string>& args, const fs::path& log,
   std::vector<char*> argv;
   for (auto& a : full) argv.push_back(a.data());
   argv.push_back(nullptr);
-  std::vector<std::string> env_text;
-  for (char** e = environ; *e; ++e)
-    if (std::string(*e).rfind("SLURM_", 0) != 0) env_text.emplace_back(*e);
+  std::vector<std::string> env_text = options.env;
+  for (char** e = environ; *e; ++e) {
+    const std::string entry = *e;
+    if (entry.rfind("SLURM_", 0) != 0 && entry.rfind("MIGHTYSIM_FAULT=", 0) != 0)
+      env_text.push_back(entry);
+  }
   std::vector<char*> envp;
   for (auto& e : env_text) envp.push_back(e.data());
   envp.push_back(nullptr);
@@ -136,13 +154,51 @@ inline Result wait_for(
   return r;
 }
 
-inline Result run(const std::vector<std::string>& args, const SpawnOptions& options = {},
-                  std::chrono::seconds timeout = std::chrono::seconds(120)) {
-  static int counter = 0;
+// A log file of its own for each child.
+inline fs::path next_log() {
+  static std::atomic<int> counter = 0;
   const fs::path log = scratch_root() / fmt::format("run{}.log", counter++);
   fs::create_directories(log.parent_path());
+  return log;
+}
+
+inline Child spawn(const std::vector<std::string>& args, const SpawnOptions& options = {}) {
+  return spawn(args, next_log(), options);
+}
+
+inline Result run(const std::vector<std::string>& args, const SpawnOptions& options = {},
+                  std::chrono::seconds timeout = std::chrono::seconds(120)) {
   const auto started = std::chrono::steady_clock::now();
-  return wait_for(spawn(args, log, options), timeout, started);
+  return wait_for(spawn(args, next_log(), options), timeout, started);
+}
+
+// Waits until `path` exists (an event, polled each millisecond) or `timeout` passes; false then.
+inline bool wait_for_file(const fs::path& path,
+                          std::chrono::seconds timeout = std::chrono::seconds(300)) {
+  const auto deadline = std::chrono::steady_clock::now() + timeout;
+  std::error_code ec;
+  while (!fs::exists(path, ec)) {
+    if (std::chrono::steady_clock::now() > deadline) return false;
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
+  return true;
+}
+
+// True once no signal sent to the process `pid` as a whole is pending any more: its handler
+// has been entered (/proc/PID/status, ShdPnd). False if the process is gone.
+inline bool wait_until_signal_delivered(pid_t pid,
+                                        std::chrono::seconds timeout = std::chrono::seconds(60)) {
+  const auto deadline = std::chrono::steady_clock::now() + timeout;
+  while (std::chrono::steady_clock::now() < deadline) {
+    std::ifstream status(fmt::format("/proc/{}/status", pid));
+    if (!status) return false;
+    for (std::string line; std::getline(status, line);)
+      if (line.rfind("ShdPnd:", 0) == 0 &&
+          line.find_first_not_of("0", line.find_first_not_of(" \t", 7)) == std::string::npos)
+        return true;
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
+  return false;
 }
 
 inline std::vector<std::string> operator+(std::vector<std::string> a,
@@ -158,4 +214,4 @@ inline fs::path copy_to_scratch(const fs::path& from, const std::string& name) {
   return to;
 }
 
-}  // namespace mightysim::reliability
+}  // namespace mightysim::test_support
