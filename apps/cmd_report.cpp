@@ -24,7 +24,7 @@ int run_report(const Args& args) {
   po::positional_options_description positional;
   positional.add("dir", 1);
   po::variables_map vm;
-  po::store(po::command_line_parser(args).options(own).positional(positional).run(), vm);
+  po::store(parse_arguments(args, own, &positional), vm);
   po::notify(vm);
   if (vm.count("help")) {
     std::cout << "usage: mightysim report DIR [--out DIR/report] [--alpha 0.05]\n"

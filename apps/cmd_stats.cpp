@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "commands.hpp"
+#include "mightysim/config_loader.hpp"
 #include "mightysim/stats/bootstrap.hpp"
 #include "mightysim/stats/compare.hpp"
 #include "mightysim/stats/data_reader.hpp"
@@ -127,8 +128,7 @@ Parsed parse(const Args& args, const po::options_description& visible) {
   po::positional_options_description pos;
   pos.add("files", -1);
   Parsed p;
-  po::store(po::command_line_parser(join_negative_values(args)).options(all).positional(pos).run(),
-            p.vm);
+  po::store(parse_arguments(join_negative_values(args), all, &pos), p.vm);
   po::notify(p.vm);
   p.help = p.vm.count("help") > 0;
   if (p.vm.count("files")) p.files = p.vm["files"].as<std::vector<std::string>>();
@@ -225,7 +225,10 @@ int run_series(const Args& args) {
         desc);
     return 0;
   }
-  if (p.files.size() != 1) throw InputError("series: exactly one data file is needed");
+  if (p.files.empty()) throw InputError("series: no data file given");
+  if (p.files.size() > 1)
+    throw InputError("series: unexpected argument '" + p.files[1] +
+                     "': exactly one data file is needed");
   const auto f = format_of(p);
   const auto r = stats::analyze_series(stats::read_values_file(p.files[0], read_options(p)));
   const auto j = out::series_json(p.files[0], r);
@@ -281,10 +284,12 @@ int run_compare(const Args& args) {
   const bool summary_b = p.vm.count("summary-b") > 0;
   const std::size_t files_needed = 2 - (summary_a ? 1 : 0) - (summary_b ? 1 : 0);
   if (p.files.size() != files_needed) {
-    throw InputError(
-        fmt::format("compare: expected {} data file{} (A B, minus the samples given by "
-                    "--summary-a/--summary-b), got {}",
-                    files_needed, files_needed == 1 ? "" : "s", p.files.size()));
+    throw InputError(fmt::format(
+        "compare: expected {} data file{} (A B, minus the samples given by "
+        "--summary-a/--summary-b), got {}{}",
+        files_needed, files_needed == 1 ? "" : "s", p.files.size(),
+        p.files.size() > files_needed ? "; unexpected argument '" + p.files[files_needed] + "'"
+                                      : std::string()));
   }
   std::size_t next_file = 0;
   const auto sample = [&](bool summary, const char* option) {
@@ -336,7 +341,8 @@ int run_verify_paper(const Args& args) {
         desc);
     return 0;
   }
-  if (!p.files.empty()) throw InputError("verify-paper takes no files");
+  if (!p.files.empty())
+    throw InputError("verify-paper: unexpected argument '" + p.files[0] + "': it takes no files");
   const auto f = format_of(p);
   const auto v = stats::verify_paper();
   emit(f, out::paper_json(v), out::paper_markdown(v), out::paper_csv(v));

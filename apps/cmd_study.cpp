@@ -364,7 +364,7 @@ int run_merge(const Args& args) {
     return 0;
   }
   po::variables_map vm;
-  po::store(po::command_line_parser(args).options(own).positional(positional).run(), vm);
+  po::store(parse_arguments(args, own, &positional), vm);
   if (!vm.count("out")) throw InputError("--out DIR is required");
   if (!vm.count("inputs"))
     throw InputError("give the results folders to merge: mightysim merge DIR... --out DIR");

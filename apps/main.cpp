@@ -92,7 +92,7 @@ int main(int argc, char** argv) {
       return 1;
     }
   }
-  fmt::print(stderr, "mightysim: unknown command '{}'\n\n", first);
+  fmt::print(stderr, "mightysim: error: unknown command '{}'\n\n", first);
   print_usage(stderr);
   return 2;
 }

@@ -24,10 +24,32 @@ std::string OptionSources::where(const std::string& key) const {
   return line > 0 ? fmt::format("{}:{}", config_path, line) : config_path;
 }
 
+po::parsed_options parse_arguments(const std::vector<std::string>& args,
+                                   const po::options_description& description,
+                                   const po::positional_options_description* positional) {
+  namespace style = po::command_line_style;
+  // Without a positional description Boost keeps the arguments that are not options, with an
+  // empty key, and store() drops them silently; they are named here instead.
+  po::parsed_options parsed = po::command_line_parser(args)
+                                  .options(description)
+                                  .style(style::unix_style & ~style::allow_guessing)
+                                  .run();
+  for (auto& option : parsed.options) {
+    if (!option.string_key.empty()) continue;
+    const auto index = static_cast<unsigned>(option.position_key);
+    if (!positional || index >= positional->max_total_count())
+      throw InputError(fmt::format("unexpected argument '{}'", option.original_tokens.empty()
+                                                                   ? std::string()
+                                                                   : option.original_tokens[0]));
+    option.string_key = positional->name_for_position(index);
+  }
+  return parsed;
+}
+
 void parse_command_line(const std::vector<std::string>& args,
                         const po::options_description& description, po::variables_map& vm,
                         OptionSources& sources) {
-  const po::parsed_options parsed = po::command_line_parser(args).options(description).run();
+  const po::parsed_options parsed = parse_arguments(args, description);
   for (const auto& option : parsed.options) sources.from_command_line.insert(option.string_key);
   po::store(parsed, vm);
 }

@@ -253,8 +253,8 @@ struct KernelState final : CoverageCells {
         for (const Rect& o : config.world.obstacles)
           blocked = blocked || o.contains(setup.start.x, setup.start.y);
         if (!blocked) break;
-        if (attempt > 10000)
-          throw std::runtime_error("robust: the start box lies inside obstacles");
+        if (attempt > 10000)  // validate() refuses a box less than 1% free of obstacles
+          throw std::logic_error("robust: 10000 start poses in a row inside obstacles");
       }
       setup.start.heading = rng.uniform(0.0, kTwoPi);
     }

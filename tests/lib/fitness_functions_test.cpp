@@ -255,5 +255,34 @@ TEST(Robust, BadParametersAreRefused) {
   EXPECT_NO_THROW(c.validate());
 }
 
+// The free share of the start box [2, 18]^2 (area 256), computed by hand for each layout.
+TEST(Robust, StartBoxFreeShareAndTheBoxesThatAreRefused) {
+  ModelConfig c = robust_config();
+  c.world.start = {19, 19, 0};
+  EXPECT_DOUBLE_EQ(robust_start_box_free_share(c), 1.0);
+  c.world.obstacles = {{0, 0, 18.5, 18.5}};  // covers the box
+  EXPECT_DOUBLE_EQ(robust_start_box_free_share(c), 0.0);
+  EXPECT_THROW(c.validate(), InputError);
+  c.world.obstacles = {{0, 0, 17.9, 20}};  // free: 0.1 x 16 = 1.6 of 256
+  EXPECT_NEAR(robust_start_box_free_share(c), 1.6 / 256, 1e-12);
+  EXPECT_THROW(c.validate(), InputError);
+  c.world.obstacles = {{0, 0, 15.44, 20}};  // free: 2.56 x 16 = 40.96 of 256, 16%
+  EXPECT_NEAR(robust_start_box_free_share(c), 0.16, 1e-12);
+  EXPECT_NO_THROW(c.validate());
+  // Two overlapping obstacles: [2,10]^2 (64) and [5,12]^2 (49) share [5,10]^2 (25): 88 covered.
+  c.world.obstacles = {{0, 0, 10, 10}, {5, 5, 12, 12}};
+  EXPECT_NEAR(robust_start_box_free_share(c), (256.0 - 88.0) / 256, 1e-12);
+  // A point box: free unless an obstacle holds the point; without random starts no check.
+  set(c, "fitness.start_low", "11");
+  set(c, "fitness.start_high", "11");
+  EXPECT_DOUBLE_EQ(robust_start_box_free_share(c), 0.0);
+  EXPECT_THROW(c.validate(), InputError);
+  set(c, "fitness.random_start", "false");
+  EXPECT_NO_THROW(c.validate());
+  set(c, "fitness.start_low", "13");
+  set(c, "fitness.start_high", "13");
+  EXPECT_DOUBLE_EQ(robust_start_box_free_share(c), 1.0);
+}
+
 }  // namespace
 }  // namespace mightysim

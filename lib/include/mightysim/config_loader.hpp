@@ -25,7 +25,16 @@ struct OptionSources {
   std::string where(const std::string& key) const;
 };
 
-// Parses the command line into `vm` (not notified) and records the keys it gave.
+// Parses a command's arguments strictly: options must be given in full (Boost's default would
+// take --gen for --generations), an option unknown to this command is refused by Boost (its
+// message names it), and arguments that are not options fill the names of `positional` in
+// order; one more (any, without `positional`) is InputError "unexpected argument 'ARG'".
+po::parsed_options parse_arguments(const std::vector<std::string>& args,
+                                   const po::options_description& description,
+                                   const po::positional_options_description* positional = nullptr);
+
+// Parses the command line (parse_arguments, no positional arguments) into `vm` (not notified)
+// and records the keys it gave.
 void parse_command_line(const std::vector<std::string>& args,
                         const po::options_description& description, po::variables_map& vm,
                         OptionSources& sources);

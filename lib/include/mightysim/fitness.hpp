@@ -95,4 +95,10 @@ FitnessFunction weighted_function();
 FitnessFunction battery_function();
 FitnessFunction robust_function();
 
+// robust with random_start: the share of its start box [start_low, start_high]^2 that no
+// obstacle covers (1 for an uncovered point box, 0 for a covered one). validate() refuses a box
+// with less than kRobustMinFreeStartShare free.
+double robust_start_box_free_share(const ModelConfig& config);
+inline constexpr double kRobustMinFreeStartShare = 0.01;
+
 }  // namespace mightysim

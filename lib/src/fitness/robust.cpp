@@ -3,10 +3,52 @@
 // the function's parameters and their checks.
 #include <fmt/core.h>
 
+#include <algorithm>
+#include <vector>
+
 #include "mightysim/error.hpp"
 #include "mightysim/fitness.hpp"
 
 namespace mightysim {
+
+namespace {
+
+// The share of the start box [low, high]^2 that no obstacle covers: the box is cut along every
+// obstacle edge inside it, and each piece is free or covered as a whole (its centre tells).
+double free_share_of_start_box(const std::vector<Rect>& obstacles, double low, double high) {
+  if (!(high > low)) {  // a point
+    for (const Rect& o : obstacles)
+      if (o.contains(low, low)) return 0.0;
+    return 1.0;
+  }
+  std::vector<double> xs = {low, high}, ys = {low, high};
+  for (const Rect& o : obstacles) {
+    for (const double x : {o.x0, o.x1})
+      if (x > low && x < high) xs.push_back(x);
+    for (const double y : {o.y0, o.y1})
+      if (y > low && y < high) ys.push_back(y);
+  }
+  for (auto* cuts : {&xs, &ys}) {
+    std::sort(cuts->begin(), cuts->end());
+    cuts->erase(std::unique(cuts->begin(), cuts->end()), cuts->end());
+  }
+  double free_area = 0;
+  for (std::size_t i = 0; i + 1 < xs.size(); ++i)
+    for (std::size_t j = 0; j + 1 < ys.size(); ++j) {
+      const double cx = (xs[i] + xs[i + 1]) / 2, cy = (ys[j] + ys[j + 1]) / 2;
+      bool covered = false;
+      for (const Rect& o : obstacles) covered = covered || o.contains(cx, cy);
+      if (!covered) free_area += (xs[i + 1] - xs[i]) * (ys[j + 1] - ys[j]);
+    }
+  return free_area / ((high - low) * (high - low));
+}
+
+}  // namespace
+
+double robust_start_box_free_share(const ModelConfig& c) {
+  return free_share_of_start_box(c.world.obstacles, fitness_real(c, "start_low"),
+                                 fitness_real(c, "start_high"));
+}
 
 FitnessFunction robust_function() {
   return {
@@ -52,6 +94,17 @@ FitnessFunction robust_function() {
           if (!(fitness_real(c, key) >= 0))
             throw InputError(
                 fmt::format("fitness.{} = {}: must be >= 0", key, fitness_text(c, key)));
+        // Random starts are redrawn while inside an obstacle: at least 1% of the box must be
+        // free, so that 10000 draws (the evaluator's limit) never all fail (0.99^10000 ~ 1e-44).
+        if (fitness_bool(c, "random_start")) {
+          const double free = robust_start_box_free_share(c);
+          if (free < kRobustMinFreeStartShare)
+            throw InputError(fmt::format(
+                "fitness.start_low/start_high = {} {}: the start box [{}, {}]^2 lies inside "
+                "obstacles (world.obstacle) but for {:.3g}% of it; at least {}% must be free",
+                fitness_text(c, "start_low"), fitness_text(c, "start_high"), low, high, 100 * free,
+                100 * kRobustMinFreeStartShare));
+        }
         const double flip = fitness_real(c, "whisker_flip");
         if (!(flip >= 0 && flip <= 1))
           throw InputError(fmt::format("fitness.whisker_flip = {}: must be in [0, 1]",
