@@ -128,26 +128,14 @@ int run_slurm(const Args& args) {
       "layout", po::value<std::string>(),
       "shared (default): every task writes DIR; separate: task i writes DIR/slurm/shards/<i>/ "
       "and the last job merges them into DIR")("submit", "submit both jobs with sbatch");
-  po::options_description hidden;
-  hidden.add_options()("stray", po::value<std::vector<std::string>>());
-  po::options_description all;
-  all.add(own).add(hidden);
-  po::positional_options_description positional;
-  positional.add("stray", -1);
   po::variables_map vm;
-  // No abbreviations: --sub is not --submit.
-  const int style = po::command_line_style::default_style & ~po::command_line_style::allow_guessing;
-  po::store(po::command_line_parser(args).options(all).positional(positional).style(style).run(),
-            vm);
+  po::store(parse_arguments(args, own), vm);
   if (vm.count("help")) {
     std::ostringstream options;
     options << own;
     fmt::print("{}\n{}", kUsage, options.str());
     return 0;
   }
-  if (vm.count("stray"))
-    throw InputError(fmt::format("unexpected argument '{}': mightysim slurm takes only options",
-                                 vm["stray"].as<std::vector<std::string>>().front()));
   for (const char* required : {"config", "out", "shards"})
     if (!vm.count(required))
       throw InputError(fmt::format("--{} is required\n{}", required, kUsage));

@@ -44,9 +44,8 @@ void install_stop_handlers() {
 // The report step: once all trials of the study are complete, unless --no-report.
 void maybe_write_report(const fs::path& dir, bool no_report, bool quiet) {
   if (no_report) return;
-  const reports::ReportOutcome outcome = reports::write_report(dir, dir / "report", {});
+  write_folder_report(dir, {});
   if (!quiet) fmt::print("report: {}\n", (dir / "report" / "report.md").string());
-  (void)outcome;
 }
 
 std::string duration_text(double seconds) {
@@ -366,7 +365,7 @@ int run_merge(const Args& args) {
     return 0;
   }
   po::variables_map vm;
-  po::store(po::command_line_parser(args).options(own).positional(positional).run(), vm);
+  po::store(parse_arguments(args, own, &positional), vm);
   if (!vm.count("out")) throw InputError("--out DIR is required");
   if (!vm.count("inputs"))
     throw InputError("give the results folders to merge: mightysim merge DIR... --out DIR");

@@ -2,27 +2,27 @@
 # arguments, the scripts it writes, and those scripts run by bash as Slurm would run them.
 # slurm_cluster_tests submit the scripts to a real single-node Slurm that scripts/slurm-local.sh
 # starts for them (the fixture slurm_cluster, stopped even when a test fails); they carry the
-# label `slurm`, run in the release pass only (the asan preset excludes the label) and need the
+# label `slurm`, run in the Release pass only (the asan preset excludes the label) and need the
 # Debian packages slurm-wlm and munge (scripts/install-deps.sh).
-add_executable(slurm_script_tests script_test.cpp sha256_test.cpp support.cpp)
-target_link_libraries(slurm_script_tests PRIVATE mightysim::lib GTest::gtest_main fmt::fmt
-                                                 nlohmann_json::nlohmann_json)
-target_compile_definitions(slurm_script_tests PRIVATE MIGHTYSIM_BINARY="$<TARGET_FILE:mightysim>"
-                                                      MIGHTYSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_library(mightysim_slurm_test_support STATIC support.cpp)
+target_link_libraries(mightysim_slurm_test_support PUBLIC mightysim_test_support
+                                                          nlohmann_json::nlohmann_json)
+
+add_executable(slurm_script_tests script_test.cpp sha256_test.cpp)
+target_link_libraries(slurm_script_tests PRIVATE mightysim::lib mightysim_slurm_test_support
+                                                 mightysim::gtest_main)
 add_dependencies(slurm_script_tests mightysim)
-gtest_discover_tests(slurm_script_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+mightysim_add_tests(slurm_script_tests "*" "" 300)
 
 option(MIGHTYSIM_SLURM_TESTS "Test mightysim slurm against a local Slurm cluster (label slurm)" ON)
 if(MIGHTYSIM_SLURM_TESTS)
   # The cluster's folder (config, state, logs, pid files) in the build tree.
   set(slurm_cluster_dir ${CMAKE_CURRENT_BINARY_DIR}/cluster)
   set(slurm_local ${PROJECT_SOURCE_DIR}/scripts/slurm-local.sh)
-  add_executable(slurm_cluster_tests cluster_test.cpp support.cpp)
-  target_link_libraries(slurm_cluster_tests PRIVATE GTest::gtest_main fmt::fmt
-                                                    nlohmann_json::nlohmann_json)
-  target_compile_definitions(slurm_cluster_tests PRIVATE
-    MIGHTYSIM_BINARY="$<TARGET_FILE:mightysim>" MIGHTYSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-    MIGHTYSIM_SLURM_DIR="${slurm_cluster_dir}")
+  add_executable(slurm_cluster_tests cluster_test.cpp)
+  target_link_libraries(slurm_cluster_tests PRIVATE mightysim_slurm_test_support
+                                                    mightysim::gtest_main)
+  target_compile_definitions(slurm_cluster_tests PRIVATE MIGHTYSIM_SLURM_DIR="${slurm_cluster_dir}")
   add_dependencies(slurm_cluster_tests mightysim)
 
   # A cluster left behind by an interrupted earlier run is stopped first.

@@ -32,11 +32,10 @@ constexpr int kGenerations = 200;
 // several seconds more and a scancel surely lands while trials are still running.
 constexpr int kSlowGenerations = 1000;
 
-class ClusterEnvironment : public ::testing::Environment {
- public:
-  void SetUp() override { ::setenv("SLURM_CONF", (kCluster / "slurm.conf").c_str(), 1); }
-};
-const auto* const kEnvironment = ::testing::AddGlobalTestEnvironment(new ClusterEnvironment);
+// Every child sees the test cluster's slurm.conf: sbatch, scontrol, mightysim slurm --submit.
+Result on_cluster(std::vector<std::string> argv) {
+  return run_program(std::move(argv), {"SLURM_CONF=" + (kCluster / "slurm.conf").string()});
+}
 
 bool contains(const std::string& text, const std::string& part) {
   return text.find(part) != std::string::npos;
@@ -61,9 +60,9 @@ struct JobRecord {
 };
 
 std::vector<JobRecord> job_records(const std::string& id) {
-  const Result r = run({"scontrol", "show", "job", "-o", id});
+  const Result r = on_cluster({"scontrol", "show", "job", "-o", id});
   std::vector<JobRecord> records;
-  if (r.status != 0) return records;
+  if (r.exit_code != 0) return records;
   std::istringstream in(r.output);
   for (std::string line; std::getline(in, line);)
     if (line.rfind("JobId=", 0) == 0) records.push_back({line});
@@ -84,8 +83,8 @@ bool finished(const std::string& id) {
 }
 
 std::string describe_jobs(const std::vector<std::string>& ids) {
-  std::string out = run({"squeue", "-a"}).output;
-  for (const auto& id : ids) out += run({"scontrol", "show", "job", "-o", id}).output;
+  std::string out = on_cluster({"squeue", "-a"}).output;
+  for (const auto& id : ids) out += on_cluster({"scontrol", "show", "job", "-o", id}).output;
   return out;
 }
 
@@ -122,7 +121,7 @@ class SlurmCluster : public ::testing::Test {
     if (!jobs_.empty()) {
       V cancel = {"scancel"};
       cancel.insert(cancel.end(), jobs_.begin(), jobs_.end());
-      run(cancel);
+      on_cluster(cancel);
       if (!wait_until([&] { return std::all_of(jobs_.begin(), jobs_.end(), finished); }))
         ADD_FAILURE() << "jobs not ended " << kWait.count() << " s after scancel:\n"
                       << describe_jobs(jobs_);
@@ -147,8 +146,8 @@ class SlurmCluster : public ::testing::Test {
   std::string write_scripts(const V& extra) {
     V args = {"slurm", "--config", config_.string(), "--out", out_.string(), "--shards", "3"};
     args.insert(args.end(), extra.begin(), extra.end());
-    const Result r = run_mightysim(args);
-    EXPECT_EQ(r.status, 0) << r.output;
+    const Result r = on_cluster(V{"mightysim"} + args);
+    EXPECT_EQ(r.exit_code, 0) << r.output;
     return r.output;
   }
 
@@ -169,20 +168,24 @@ class SlurmCluster : public ::testing::Test {
   // then the report with --dependency=afterok on it.
   std::pair<std::string, std::string> resubmit() {
     const fs::path slurm = out_ / "slurm";
-    const Result study = run({"sbatch", "--parsable", (slurm / "study.sbatch").string()});
-    EXPECT_EQ(study.status, 0) << study.output;
+    const Result study = on_cluster({"sbatch", "--parsable", (slurm / "study.sbatch").string()});
+    EXPECT_EQ(study.exit_code, 0) << study.output;
     const std::string id = study.output.substr(0, study.output.find_first_of(";\n"));
     track(id);
-    const Result report = run(
+    const Result report = on_cluster(
         {"sbatch", "--parsable", "--dependency=afterok:" + id, (slurm / "report.sbatch").string()});
-    EXPECT_EQ(report.status, 0) << report.output;
+    EXPECT_EQ(report.exit_code, 0) << report.output;
     const std::string report_id = report.output.substr(0, report.output.find_first_of(";\n"));
     track(report_id);
     return {id, report_id};
   }
 
+  // A job to cancel when the test ends; anything but a job id is a failure.
   void track(const std::string& id) {
-    if (!id.empty()) jobs_.push_back(id);
+    if (!id.empty() && id.find_first_not_of("0123456789") == std::string::npos)
+      jobs_.push_back(id);
+    else
+      ADD_FAILURE() << "not a job id: '" << id << "'";
   }
 
   void wait_finished(const std::vector<std::string>& ids) {
@@ -213,9 +216,9 @@ const fs::path& reference(int generations = kGenerations) {
     const fs::path root = scratch(fmt::format("reference{}", generations));
     write_text(root / "study.ini", quick_config(generations, "slurmtest"));
     const Result r =
-        run_mightysim({"study", "--config", (root / "study.ini").string(), "--out",
-                       (root / "results").string(), "--threads", "2", "--quiet", "--no-report"});
-    EXPECT_EQ(r.status, 0) << r.output;
+        on_cluster({"mightysim", "study", "--config", (root / "study.ini").string(), "--out",
+                    (root / "results").string(), "--threads", "2", "--quiet", "--no-report"});
+    EXPECT_EQ(r.exit_code, 0) << r.output;
     made[generations] = root / "results";
   }
   return made[generations];
@@ -226,10 +229,10 @@ TEST_F(SlurmCluster, SharedFolderArrayAndReportGiveTheFilesOfOneProcess) {
   const std::string output = write_scripts({});
   const std::string commands = output.substr(output.find("submit with:\n") + 13);
   const Result submitted =
-      run({"bash", "-c",
-           "set -e\n" + commands.substr(0, commands.find('\n')) + "\necho \"study job: $jid\"\n" +
-               commands.substr(commands.find('\n') + 1)});
-  ASSERT_EQ(submitted.status, 0) << commands << submitted.output;
+      on_cluster({"bash", "-c",
+                  "set -e\n" + commands.substr(0, commands.find('\n')) +
+                      "\necho \"study job: $jid\"\n" + commands.substr(commands.find('\n') + 1)});
+  ASSERT_EQ(submitted.exit_code, 0) << commands << submitted.output;
   const std::string study = line_value(submitted.output, "study job: ");
   const std::string report = line_value(submitted.output, "Submitted batch job ");
   track(study);
@@ -239,7 +242,7 @@ TEST_F(SlurmCluster, SharedFolderArrayAndReportGiveTheFilesOfOneProcess) {
   wait_finished({study, report});
   expect_all(study, "COMPLETED", "0:0", 3);
   expect_all(report, "COMPLETED", "0:0", 1);
-  expect_same_results(reference(), out_);
+  expect_same_tree(reference(), out_);
   EXPECT_TRUE(fs::exists(out_ / "report" / "report.md"));
   EXPECT_TRUE(fs::exists(out_ / "slurm" / "logs" / fmt::format("report-{}.out", report)));
 
@@ -268,12 +271,12 @@ TEST_F(SlurmCluster, SeparateFoldersMergedByTheFinalJobGiveTheFilesOfOneProcess)
   expect_all(report, "COMPLETED", "0:0", 1);
   for (int i = 1; i <= 3; ++i) {
     const fs::path shard = out_ / "slurm" / "shards" / std::to_string(i);
-    EXPECT_EQ(complete_trials(shard).size(), 3u) << shard;
+    EXPECT_EQ(complete_trials(shard), 3) << shard;
     const auto lines = provenance(shard);
     ASSERT_EQ(lines.size(), 1u) << shard;
     EXPECT_EQ(lines[0].at("shard"), fmt::format("{}/3", i));
   }
-  expect_same_results(reference(), out_);
+  expect_same_tree(reference(), out_);
   EXPECT_TRUE(fs::exists(out_ / "report" / "report.md"));
   const auto lines = provenance(out_);
   ASSERT_EQ(lines.size(), 4u);  // the shards' lines, then the merge's
@@ -302,16 +305,16 @@ TEST_F(SlurmCluster, CancelledArrayResubmittedCompletesEachTrialOnce) {
   use_generations(kSlowGenerations);
   const auto [study, report] = write_and_submit();
   ASSERT_FALSE(HasFailure());
-  ASSERT_TRUE(wait_until([&] { return complete_trials(out_).size() >= 2; }))
+  ASSERT_TRUE(wait_until([&] { return complete_trials(out_) >= 2; }))
       << "2 trials not complete after " << kWait.count() << " s";
-  const Result cancel = run({"scancel", study});
-  ASSERT_EQ(cancel.status, 0) << cancel.output;
+  const Result cancel = on_cluster({"scancel", study});
+  ASSERT_EQ(cancel.exit_code, 0) << cancel.output;
   wait_finished({study, report});
   expect_all(report, "CANCELLED", "0:0", 1);  // its dependency can never be met
   EXPECT_FALSE(fs::exists(out_ / "report"));
   for (const auto& r : job_records(study)) EXPECT_EQ(r.state(), "CANCELLED") << r.text;
 
-  const std::vector<std::string> before = complete_trials(out_);
+  const std::vector<std::string> before = complete_trial_keys(out_);
   ASSERT_LT(before.size(), 9u) << "every trial finished before the cancellation";
   std::map<std::string, FileIdentity> summaries;
   for (const auto& t : before) summaries[t] = identity(out_ / "trials" / t / "summary.json");
@@ -333,7 +336,7 @@ TEST_F(SlurmCluster, CancelledArrayResubmittedCompletesEachTrialOnce) {
   wait_finished({study2, report2});
   expect_all(study2, "COMPLETED", "0:0", 3);
   expect_all(report2, "COMPLETED", "0:0", 1);
-  expect_same_results(reference(kSlowGenerations), out_);
+  expect_same_tree(reference(kSlowGenerations), out_);
   EXPECT_TRUE(fs::exists(out_ / "report" / "report.md"));
   // No trial complete before the resubmission was run (or even rewritten) again.
   for (const auto& [trial, id] : summaries)
@@ -360,16 +363,16 @@ TEST_F(SlurmCluster, ConfigDifferentFromTheManifestFailsTheTasksAndSkipsTheRepor
   text.replace(text.find("charge_steps = 500"), 18, "charge_steps = 100");
   write_text(config_, text);
   write_scripts({});
-  Result r = run_mightysim(
-      {"study", "--config", config_.string(), "--out", out_.string(), "--quiet", "--no-report"});
-  ASSERT_EQ(r.status, 0) << r.output;
+  Result r = on_cluster({"mightysim", "study", "--config", config_.string(), "--out", out_.string(),
+                         "--quiet", "--no-report"});
+  ASSERT_EQ(r.exit_code, 0) << r.output;
   const std::string manifest = slurp(out_ / "manifest.json");
   text.replace(text.find("seed = 1\n"), 9, "seed = 2\n");
   write_text(config_, text);
   // Writing the scripts again is refused at once, and submits nothing...
-  r = run_mightysim(
-      {"slurm", "--config", config_.string(), "--out", out_.string(), "--shards", "3", "--submit"});
-  EXPECT_EQ(r.status, 2) << r.output;
+  r = on_cluster({"mightysim", "slurm", "--config", config_.string(), "--out", out_.string(),
+                  "--shards", "3", "--submit"});
+  EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_TRUE(contains(r.output, "holds a different study")) << r.output;
   EXPECT_FALSE(contains(r.output, "study job:")) << r.output;
 

@@ -49,9 +49,9 @@ Study tiny_study(const std::string& name, int seed = 1) {
 const fs::path& reference() {
   static const fs::path dir = [] {
     const Study s = tiny_study("reference");
-    const Result r = run_mightysim({"study", "--config", s.config.string(), "--out", s.out.string(),
-                                    "--quiet", "--no-report"});
-    EXPECT_EQ(r.status, 0) << r.output;
+    const Result r = run_program({"mightysim", "study", "--config", s.config.string(), "--out",
+                                  s.out.string(), "--quiet", "--no-report"});
+    EXPECT_EQ(r.exit_code, 0) << r.output;
     return s.out;
   }();
   return dir;
@@ -60,21 +60,22 @@ const fs::path& reference() {
 Result run_task(const fs::path& script, const std::string& task, const V& env = {}) {
   V full = {"SLURM_ARRAY_TASK_ID=" + task};
   full.insert(full.end(), env.begin(), env.end());
-  return run({"bash", script.string()}, full);
+  return run_program({"bash", script.string()}, full);
 }
 
 std::string sha256sum_of(const fs::path& file) {
-  const Result r = run({"sha256sum", file.string()});
-  EXPECT_EQ(r.status, 0) << r.output;
+  const Result r = run_program({"sha256sum", file.string()});
+  EXPECT_EQ(r.exit_code, 0) << r.output;
   return r.output.substr(0, r.output.find(' '));
 }
 
 TEST(SlurmCommand, WritesBothScriptsWithAbsolutePathsTheOptionsAndTheBinaryHash) {
   const Study s = tiny_study("write");
-  const Result r = run_mightysim({"slurm", "--config", s.config.string(), "--out", s.out.string(),
-                                  "--shards", "3", "--cpus-per-task", "2", "--time", "00:10:00",
-                                  "--mem", "1G", "--partition", "batch", "--account", "lab"});
-  ASSERT_EQ(r.status, 0) << r.output;
+  const Result r =
+      run_program({"mightysim", "slurm", "--config", s.config.string(), "--out", s.out.string(),
+                   "--shards", "3", "--cpus-per-task", "2", "--time", "00:10:00", "--mem", "1G",
+                   "--partition", "batch", "--account", "lab"});
+  ASSERT_EQ(r.exit_code, 0) << r.output;
   const fs::path study_script = s.out / "slurm" / "study.sbatch";
   const fs::path report_script = s.out / "slurm" / "report.sbatch";
   const std::string study = slurp(study_script), report = slurp(report_script);
@@ -113,23 +114,23 @@ TEST(SlurmCommand, ScriptsRunByBashGiveTheFilesOfOneProcess) {
   for (const std::string layout : {"shared", "separate"}) {
     SCOPED_TRACE(layout);
     const Study s = tiny_study("bash_" + layout);
-    Result r = run_mightysim({"slurm", "--config", s.config.string(), "--out", s.out.string(),
-                              "--shards", "3", "--layout", layout});
-    ASSERT_EQ(r.status, 0) << r.output;
+    Result r = run_program({"mightysim", "slurm", "--config", s.config.string(), "--out",
+                            s.out.string(), "--shards", "3", "--layout", layout});
+    ASSERT_EQ(r.exit_code, 0) << r.output;
     const fs::path slurm = s.out / "slurm";
     for (const std::string task : {"1", "2", "3"}) {
       r = run_task(slurm / "study.sbatch", task,
                    {"SLURM_ARRAY_JOB_ID=77", "SLURM_JOB_ID=8" + task});
-      ASSERT_EQ(r.status, 0) << r.output;
+      ASSERT_EQ(r.exit_code, 0) << r.output;
     }
     // Task 1 again: the folder holds the study now, so it resumes and runs nothing.
     r = run_task(slurm / "study.sbatch", "1");
-    ASSERT_EQ(r.status, 0) << r.output;
+    ASSERT_EQ(r.exit_code, 0) << r.output;
     EXPECT_FALSE(fs::exists(s.out / "report"));
-    r = run({"bash", (slurm / "report.sbatch").string()});
-    ASSERT_EQ(r.status, 0) << r.output;
+    r = run_program({"bash", (slurm / "report.sbatch").string()});
+    ASSERT_EQ(r.exit_code, 0) << r.output;
     EXPECT_TRUE(fs::exists(s.out / "report" / "report.md"));
-    expect_same_results(reference(), s.out);
+    expect_same_tree(reference(), s.out);
 
     const fs::path shard1 = layout == "shared" ? s.out : slurm / "shards" / "1";
     const auto lines = provenance(layout == "shared" ? s.out : shard1);
@@ -156,9 +157,9 @@ TEST(SlurmCommand, TaskWithAnotherBinaryRefusesToStart) {
   const fs::path copy = s.root / "bin" / "mightysim";
   fs::create_directories(copy.parent_path());
   fs::copy_file(kBinary, copy);
-  Result r = run({copy.string(), "slurm", "--config", s.config.string(), "--out", s.out.string(),
-                  "--shards", "3"});
-  ASSERT_EQ(r.status, 0) << r.output;
+  Result r = run_program({copy.string(), "slurm", "--config", s.config.string(), "--out",
+                          s.out.string(), "--shards", "3"});
+  ASSERT_EQ(r.exit_code, 0) << r.output;
   const std::string written_for = sha256sum_of(copy);
   EXPECT_TRUE(contains(slurp(s.out / "slurm" / "study.sbatch"), "\nmightysim=" + copy.string()));
   {
@@ -168,31 +169,31 @@ TEST(SlurmCommand, TaskWithAnotherBinaryRefusesToStart) {
   const std::string now = sha256sum_of(copy);
   ASSERT_NE(now, written_for);
   r = run_task(s.out / "slurm" / "study.sbatch", "2");
-  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_TRUE(contains(r.output, "mightysim slurm task 2: error:")) << r.output;
   EXPECT_TRUE(contains(r.output, copy.string() + " has SHA-256 " + now)) << r.output;
   EXPECT_TRUE(contains(r.output, "not the build this script was written for (" + written_for))
       << r.output;
-  r = run({"bash", (s.out / "slurm" / "report.sbatch").string()});
-  EXPECT_EQ(r.status, 2) << r.output;
+  r = run_program({"bash", (s.out / "slurm" / "report.sbatch").string()});
+  EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_TRUE(contains(r.output, "mightysim slurm report: error:")) << r.output;
   // A missing binary is refused the same way.
   fs::remove(copy);
   r = run_task(s.out / "slurm" / "study.sbatch", "1");
-  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_TRUE(contains(r.output, "has SHA-256 unreadable")) << r.output;
   EXPECT_FALSE(fs::exists(s.out / "manifest.json")) << "a refused task wrote the study";
 }
 
 TEST(SlurmCommand, TaskOutsideTheArrayIsRefused) {
   const Study s = tiny_study("outside");
-  ASSERT_EQ(run_mightysim(
-                {"slurm", "--config", s.config.string(), "--out", s.out.string(), "--shards", "3"})
-                .status,
+  ASSERT_EQ(run_program({"mightysim", "slurm", "--config", s.config.string(), "--out",
+                         s.out.string(), "--shards", "3"})
+                .exit_code,
             0);
   for (const std::string task : {"0", "4", "x", ""}) {
     const Result r = run_task(s.out / "slurm" / "study.sbatch", task);
-    EXPECT_EQ(r.status, 2) << task << ": " << r.output;
+    EXPECT_EQ(r.exit_code, 2) << task << ": " << r.output;
     EXPECT_TRUE(contains(r.output, "SLURM_ARRAY_TASK_ID='" + task + "' is not a shard in 1..3"))
         << r.output;
   }
@@ -234,10 +235,10 @@ TEST(SlurmCommand, BadArgumentsExit2NamingTheArgumentAndWriteNothing) {
   for (const auto& [args, parts] : cases) {
     V full = {"slurm"};
     full.insert(full.end(), args.begin(), args.end());
-    const Result r = run_mightysim(full);
+    const Result r = run_program(V{"mightysim"} + full);
     std::string shown;
     for (const auto& a : args) shown += " " + a;
-    EXPECT_EQ(r.status, 2) << shown << "\n" << r.output;
+    EXPECT_EQ(r.exit_code, 2) << shown << "\n" << r.output;
     EXPECT_TRUE(contains(r.output, "mightysim slurm: error:")) << shown << "\n" << r.output;
     for (const auto& part : parts)
       EXPECT_TRUE(contains(r.output, part)) << shown << "\n" << r.output;
@@ -246,9 +247,9 @@ TEST(SlurmCommand, BadArgumentsExit2NamingTheArgumentAndWriteNothing) {
   }
   // A bad config is refused as by `mightysim study`, naming the file and line.
   write_text(s.config, "[pso]\nw = 2\n");
-  const Result r = run_mightysim(
-      {"slurm", "--config", s.config.string(), "--out", s.out.string(), "--shards", "1"});
-  EXPECT_EQ(r.status, 2) << r.output;
+  const Result r = run_program({"mightysim", "slurm", "--config", s.config.string(), "--out",
+                                s.out.string(), "--shards", "1"});
+  EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_TRUE(contains(r.output, "study.ini:2")) << r.output;
   EXPECT_FALSE(fs::exists(s.out));
 }
@@ -257,19 +258,19 @@ TEST(SlurmCommand, RefusesAFolderHoldingAnotherStudyOrAnotherBuildsTrials) {
   const Study s = tiny_study("refuses");
   const V write = {"slurm",    "--config", s.config.string(), "--out", s.out.string(),
                    "--shards", "3"};
-  ASSERT_EQ(run_mightysim(write).status, 0);
-  Result r = run_mightysim(
-      {"study", "--config", s.config.string(), "--out", s.out.string(), "--quiet", "--no-report"});
-  ASSERT_EQ(r.status, 0) << r.output;
+  ASSERT_EQ(run_program(V{"mightysim"} + write).exit_code, 0);
+  Result r = run_program({"mightysim", "study", "--config", s.config.string(), "--out",
+                          s.out.string(), "--quiet", "--no-report"});
+  ASSERT_EQ(r.exit_code, 0) << r.output;
   // The same study: the scripts are written again.
-  r = run_mightysim(write);
-  EXPECT_EQ(r.status, 0) << r.output;
+  r = run_program(V{"mightysim"} + write);
+  EXPECT_EQ(r.exit_code, 0) << r.output;
 
   const fs::path other = s.root / "other.ini";
   write_text(other, tiny_config(2));
-  r = run_mightysim(
-      {"slurm", "--config", other.string(), "--out", s.out.string(), "--shards", "3"});
-  EXPECT_EQ(r.status, 2) << r.output;
+  r = run_program(
+      {"mightysim", "slurm", "--config", other.string(), "--out", s.out.string(), "--shards", "3"});
+  EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_TRUE(contains(r.output, "--out " + s.out.string() + ": holds a different study"))
       << r.output;
   EXPECT_TRUE(contains(r.output, "study.seed")) << r.output;
@@ -280,8 +281,8 @@ TEST(SlurmCommand, RefusesAFolderHoldingAnotherStudyOrAnotherBuildsTrials) {
   const std::string hash = *recorded_binary_sha256(text);
   text.replace(text.find(hash), hash.size(), std::string(64, '0'));
   write_text(script, text);
-  r = run_mightysim(write);
-  EXPECT_EQ(r.status, 2) << r.output;
+  r = run_program(V{"mightysim"} + write);
+  EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_TRUE(contains(r.output, "another mightysim build")) << r.output;
   EXPECT_EQ(slurp(script), text) << "the refused command rewrote the script";
 }
@@ -290,9 +291,9 @@ TEST(SlurmCommand, AFailedWriteExits1NamingTheFile) {
   const Study s = tiny_study("failed_write");
   // A directory where the script goes: the rename over it fails.
   fs::create_directories(s.out / "slurm" / "study.sbatch" / "x");
-  const Result r = run_mightysim(
-      {"slurm", "--config", s.config.string(), "--out", s.out.string(), "--shards", "3"});
-  EXPECT_EQ(r.status, 1) << r.output;
+  const Result r = run_program({"mightysim", "slurm", "--config", s.config.string(), "--out",
+                                s.out.string(), "--shards", "3"});
+  EXPECT_EQ(r.exit_code, 1) << r.output;
   EXPECT_TRUE(
       contains(r.output, "mightysim slurm: error: " + (s.out / "slurm" / "study.sbatch").string()))
       << r.output;
@@ -301,10 +302,10 @@ TEST(SlurmCommand, AFailedWriteExits1NamingTheFile) {
 
 TEST(SlurmCommand, SubmitWithoutSbatchExits2NamingIt) {
   const Study s = tiny_study("no_sbatch");
-  const Result r = run_mightysim({"slurm", "--config", s.config.string(), "--out", s.out.string(),
-                                  "--shards", "3", "--submit"},
-                                 {"PATH=" + (s.root / "empty-path").string()});
-  EXPECT_EQ(r.status, 2) << r.output;
+  const Result r = run_program({"mightysim", "slurm", "--config", s.config.string(), "--out",
+                                s.out.string(), "--shards", "3", "--submit"},
+                               {"PATH=" + (s.root / "empty-path").string()});
+  EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_TRUE(contains(r.output, "--submit: cannot run sbatch")) << r.output;
 }
 
@@ -316,7 +317,7 @@ TEST(ShellQuote, LeavesSafeWordsAndQuotesTheRest) {
   EXPECT_EQ(shell_quote("$HOME"), "'$HOME'");
   // bash reads the quoted word back as the original.
   const std::string tricky = "a 'b' \"c\" $d `e` \\f\ng";
-  const Result r = run({"bash", "-c", "printf %s " + shell_quote(tricky)});
+  const Result r = run_program({"bash", "-c", "printf %s " + shell_quote(tricky)});
   EXPECT_EQ(r.output, tricky);
 }
 

@@ -36,13 +36,13 @@ TEST(Sha256, PiecesGiveTheDigestOfTheWhole) {
 
 TEST(Sha256, FileDigestIsWhatSha256sumPrints) {
   // The binary itself: several MB, many blocks, an odd length.
-  const slurm_test::Result r = slurm_test::run({"sha256sum", slurm_test::kBinary});
-  ASSERT_EQ(r.status, 0) << r.output;
+  const slurm_test::Result r = slurm_test::run_program({"sha256sum", slurm_test::kBinary});
+  ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_EQ(sha256_file_hex(slurm_test::kBinary), r.output.substr(0, 64));
   for (const std::size_t length : {0, 55, 56, 64, 1000}) {
     const auto file = slurm_test::scratch("sha") / "data";
     slurm_test::write_text(file, std::string(length, 'x'));
-    const slurm_test::Result s = slurm_test::run({"sha256sum", file.string()});
+    const slurm_test::Result s = slurm_test::run_program({"sha256sum", file.string()});
     EXPECT_EQ(sha256_file_hex(file), s.output.substr(0, 64)) << length;
   }
   EXPECT_THROW(sha256_file_hex("/nonexistent/file"), InputError);

@@ -94,13 +94,23 @@ std::optional<ShardSpec> shard_from_environment(
 // different study, another program version, or other files but no manifest.
 void prepare_results_folder(const std::filesystem::path& dir, const Manifest& manifest);
 
-// Checks, writing nothing, that DIR holds no manifest or one of this same study and program
-// version; InputError naming DIR and what differs otherwise.
+// The check prepare_results_folder makes before it writes anything: InputError naming DIR when
+// it holds another study or program version, or files (other than locks/ and slurm/) but no
+// manifest. Writes nothing.
 void check_folder_study(const std::filesystem::path& dir, const Manifest& manifest);
 
 // Rebuilds DIR/study.csv and DIR/paper/ from the complete trials (in manifest order), under the
 // folder lock; returns the number of complete trials.
 int rebuild_study_files(const std::filesystem::path& dir, const Manifest& manifest);
+
+// Removes the temporary files (`NAME.tmp.PID`) that a process killed while writing left in
+// `folder` (not in its subfolders). Only safe where no live process writes into `folder`: under
+// the folder lock, for the folders written under it.
+void remove_stale_temporaries(const std::filesystem::path& folder);
+
+// Runs `work` holding DIR's folder lock (locks/study.lock, which serialises the manifest's
+// creation, the rebuild of study.csv and paper/, provenance appends and the study's report).
+void under_folder_lock(const std::filesystem::path& dir, const std::function<void()>& work);
 
 // One invocation's line of provenance.jsonl (never used for results).
 struct Provenance {
