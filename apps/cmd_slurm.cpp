@@ -65,6 +65,41 @@ void check_folder_holds(const fs::path& dir, const Manifest& manifest) {
   }
 }
 
+// True when the tasks of earlier scripts wrote a study into DIR or a shard folder.
+bool holds_results(const fs::path& out) {
+  std::error_code ec;
+  if (fs::exists(out / "manifest.json", ec)) return true;
+  for (auto it = fs::directory_iterator(slurm_folder(out) / "shards", ec);
+       !ec && it != fs::directory_iterator(); it.increment(ec))
+    if (fs::exists(it->path() / "manifest.json", ec)) return true;
+  return false;
+}
+
+// Scripts written earlier for a folder that holds their results may only be written again for
+// the same build and layout (and, with separate folders, the same shards): anything else would
+// mix builds in one study or leave trials in shard folders that the merge does not expect.
+void check_earlier_scripts(const SlurmJob& job, const std::string& script, const fs::path& path) {
+  const auto hash = script_variable(script, "mightysim_sha256");
+  if (hash && *hash != job.binary_sha256)
+    throw InputError(fmt::format(
+        "--out {}: its trials were run by another mightysim build (SHA-256 {} in {}; this one "
+        "is {}); every shard must run the same build: use that build, or a new --out",
+        job.out.string(), *hash, path.string(), job.binary_sha256));
+  const std::string layout = job.layout == SlurmLayout::separate ? "separate" : "shared";
+  const auto earlier_layout = script_variable(script, "layout");
+  if (earlier_layout && *earlier_layout != layout)
+    throw InputError(fmt::format(
+        "--layout {}: {} holds results of the {} layout ({}); keep --layout {}, or use a new "
+        "--out",
+        layout, job.out.string(), *earlier_layout, path.string(), *earlier_layout));
+  const auto earlier_shards = script_variable(script, "shards");
+  if (layout == "separate" && earlier_shards && *earlier_shards != std::to_string(job.shards))
+    throw InputError(fmt::format(
+        "--shards {}: {} holds the separate folders of {} shards ({}); keep --shards {}, or use "
+        "a new --out",
+        job.shards, job.out.string(), *earlier_shards, path.string(), *earlier_shards));
+}
+
 // Runs `sbatch --parsable ARGS...` and returns the job id it prints. Its stderr goes to ours.
 std::string submit(const std::vector<std::string>& args) {
   std::vector<std::string> full = {"sbatch", "--parsable"};
@@ -179,18 +214,10 @@ int run_slurm(const Args& args) {
   if (job.layout == SlurmLayout::separate)
     for (int i = 1; i <= job.shards; ++i)
       check_folder_holds(slurm_shard_folder(job.out, i), manifest);
-  // Scripts written earlier for this folder by another build: results would mix builds.
   const fs::path study_path = slurm_folder(job.out) / "study.sbatch";
   const fs::path report_path = slurm_folder(job.out) / "report.sbatch";
-  if (fs::exists(study_path, ec) && fs::exists(job.out / "manifest.json", ec)) {
-    const auto recorded = recorded_binary_sha256(read_file(study_path));
-    if (recorded && *recorded != job.binary_sha256)
-      throw InputError(fmt::format(
-          "--out {}: its trials were run by another mightysim build (SHA-256 {} in {}; this one "
-          "is {}); every shard must run the same build: use that build, or a new --out",
-          job.out.string(), *recorded, study_path.string(), job.binary_sha256));
-  }
-
+  if (fs::exists(study_path, ec) && holds_results(job.out))
+    check_earlier_scripts(job, read_file(study_path), study_path);
   const SlurmScripts scripts = make_slurm_scripts(job);
   prepare_output_directory(slurm_logs_folder(job.out));
   try {

@@ -59,8 +59,6 @@ bool safe_in_sbatch_line(std::string_view s) {
   });
 }
 
-constexpr const char* kHashVariable = "mightysim_sha256=";
-
 // scancel and the time limit send SIGTERM to every process of a job: mightysim stops cleanly on
 // it (finished trials kept, exit 143) while the script, catching it, waits to say so. (A caught
 // signal is reset to the default in the child; an ignored one would stay ignored.)
@@ -90,10 +88,11 @@ std::string binary_check(const SlurmJob& job, const std::string& who) {
   return fmt::format(
       "set -euo pipefail\n"
       "mightysim={binary}\n"
-      "{hash_var}{hash}\n"
+      "mightysim_sha256={hash}\n"
       "config={config}\n"
       "results={out}\n"
       "shards={shards}\n"
+      "layout={layout}\n"
       "# Every shard must run the same build: results are bit-identical for one build only.\n"
       "found=$(sha256sum \"$mightysim\" 2>/dev/null) || found=unreadable\n"
       "found=${{found%% *}}\n"
@@ -105,9 +104,9 @@ std::string binary_check(const SlurmJob& job, const std::string& who) {
       "fi\n"
       "{explain}",
       fmt::arg("explain", kExplain), fmt::arg("binary", shell_quote(job.binary.string())),
-      fmt::arg("hash_var", kHashVariable), fmt::arg("hash", job.binary_sha256),
-      fmt::arg("config", shell_quote(job.config.string())),
+      fmt::arg("hash", job.binary_sha256), fmt::arg("config", shell_quote(job.config.string())),
       fmt::arg("out", shell_quote(job.out.string())), fmt::arg("shards", job.shards),
+      fmt::arg("layout", job.layout == SlurmLayout::separate ? "separate" : "shared"),
       fmt::arg("who", who));
 }
 
@@ -243,8 +242,8 @@ SlurmScripts make_slurm_scripts(const SlurmJob& job) {
   return scripts;
 }
 
-std::optional<std::string> recorded_binary_sha256(std::string_view script) {
-  const std::string key = std::string("\n") + kHashVariable;
+std::optional<std::string> script_variable(std::string_view script, std::string_view name) {
+  const std::string key = fmt::format("\n{}=", name);
   const auto at = script.find(key);
   if (at == std::string_view::npos) return std::nullopt;
   const auto start = at + key.size();

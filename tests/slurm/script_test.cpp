@@ -93,8 +93,8 @@ TEST(SlurmCommand, WritesBothScriptsWithAbsolutePathsTheOptionsAndTheBinaryHash)
   // The recorded hash is what coreutils' sha256sum (an independent implementation) prints.
   const std::string hash = sha256sum_of(kBinary);
   ASSERT_EQ(hash.size(), 64u);
-  EXPECT_EQ(recorded_binary_sha256(study), hash);
-  EXPECT_EQ(recorded_binary_sha256(report), hash);
+  EXPECT_EQ(script_variable(study, "mightysim_sha256"), hash);
+  EXPECT_EQ(script_variable(report, "mightysim_sha256"), hash);
 
   EXPECT_TRUE(contains(report, "\n#SBATCH --cpus-per-task=1\n")) << report;
   EXPECT_TRUE(contains(report, "\n#SBATCH --kill-on-invalid-dep=yes\n")) << report;
@@ -278,13 +278,40 @@ TEST(SlurmCommand, RefusesAFolderHoldingAnotherStudyOrAnotherBuildsTrials) {
   // Scripts recording another build's hash, over a folder with trials: results would mix.
   const fs::path script = s.out / "slurm" / "study.sbatch";
   std::string text = slurp(script);
-  const std::string hash = *recorded_binary_sha256(text);
+  const std::string hash = *script_variable(text, "mightysim_sha256");
   text.replace(text.find(hash), hash.size(), std::string(64, '0'));
   write_text(script, text);
   r = run_program(V{"mightysim"} + write);
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_TRUE(contains(r.output, "another mightysim build")) << r.output;
   EXPECT_EQ(slurp(script), text) << "the refused command rewrote the script";
+}
+
+TEST(SlurmCommand, RefusesAnotherLayoutOrOtherSeparateShardsOverResults) {
+  const Study s = tiny_study("layout");
+  const V base = {"mightysim", "slurm", "--config", s.config.string(), "--out", s.out.string()};
+  const V shared = base + V{"--shards", "3"};
+  ASSERT_EQ(run_program(shared).exit_code, 0);
+  // No results yet: the layout may still change.
+  ASSERT_EQ(run_program(shared + V{"--layout", "separate"}).exit_code, 0);
+  EXPECT_EQ(script_variable(slurp(s.out / "slurm" / "study.sbatch"), "layout"), "separate");
+  Result r = run_task(s.out / "slurm" / "study.sbatch", "1");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  // Task 1's folder holds results now.
+  r = run_program(shared);
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_TRUE(contains(
+      r.output, "--layout shared: " + s.out.string() + " holds results of the separate layout"))
+      << r.output;
+  r = run_program(base + V{"--layout", "separate", "--shards", "2"});
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_TRUE(contains(r.output,
+                       "--shards 2: " + s.out.string() + " holds the separate folders of 3 shards"))
+      << r.output;
+  EXPECT_EQ(script_variable(slurp(s.out / "slurm" / "study.sbatch"), "shards"), "3");
+  // The same layout and shards: written again.
+  r = run_program(shared + V{"--layout", "separate"});
+  EXPECT_EQ(r.exit_code, 0) << r.output;
 }
 
 TEST(SlurmCommand, AFailedWriteExits1NamingTheFile) {

@@ -43,8 +43,9 @@ struct SlurmScripts {
 };
 SlurmScripts make_slurm_scripts(const SlurmJob& job);
 
-// The SHA-256 a script written by make_slurm_scripts records; nullopt when `script` has none.
-std::optional<std::string> recorded_binary_sha256(std::string_view script);
+// A variable of the block every script starts with (mightysim, mightysim_sha256, config,
+// results, shards, layout) as written, or nullopt when `script` has none.
+std::optional<std::string> script_variable(std::string_view script, std::string_view name);
 
 // `text` as one bash word: itself when it holds only safe characters, else single-quoted.
 std::string shell_quote(std::string_view text);
