@@ -9,3 +9,5 @@ add_subdirectory(study)
 add_subdirectory(reports)
 # Reliability: bad-input corpus, faults (kill -9, failing writes, locks), scale.
 add_subdirectory(reliability)
+# Golden result hashes of small studies: the engine's behaviour, pinned bit for bit.
+add_subdirectory(golden)
