@@ -16,7 +16,9 @@
 #include <cstdint>
 #include <cstring>
 #include <numbers>
+#include <optional>
 #include <stdexcept>
+#include <variant>
 
 namespace mightysim {
 
@@ -78,42 +80,20 @@ inline double mul_add(double a, double b, double c) {
 #endif
 }
 
-// sum += a * b, in index order. The vector mode fuses the multiply-add where the target has FMA;
-// libm mode rounds twice, exactly as the listing's plain loop.
-inline void accumulate(Lane& sum, const Lane& a, const Lane& b, MathMode math) {
-  if (math == MathMode::libm) {
-    sum += a * b;
-    return;
-  }
-  double* s = sum.data();
-  const double* pa = a.data();
-  const double* pb = b.data();
-  for (int k = 0; k < kLanes; ++k) s[k] = mul_add(pa[k], pb[k], s[k]);
-}
-
-// The logistic function 1 / (1 + exp(-x)) of 8 lanes without libm: exp(t) = 2^n exp(r) with
-// n = round(t / ln 2) and |r| <= ln(2)/2, where exp(r) is its Taylor polynomial of degree 13
-// (truncation error below 1e-17 relative). t is clamped to [-700, 700] so that 2^n stays a
+// The logistic function 1 / (1 + exp(-x)) of `count` values without libm: exp(t) = 2^n exp(r)
+// with n = round(t / ln 2) and |r| <= ln(2)/2, where exp(r) is its Taylor polynomial of degree
+// 13 (truncation error below 1e-17 relative). t is clamped to [-700, 700] so that 2^n stays a
 // normal double; beyond that the logistic is 0 or 1 to within 1e-304 anyway. Eigen 3.4's own
-// vector exp spends a division per call, which made it the kernel's bottleneck.
-// With libm only the first `lanes` lanes are computed: the rest of a part-filled block is
-// stale and libm is paid per lane, not per vector.
-inline Lane sigmoid(const Lane& x, MathMode math, int lanes) {
-  Lane out;
-  if (math == MathMode::libm) {
-    for (int k = 0; k < lanes; ++k) out[k] = 1.0 / (1.0 + std::exp(-x[k]));
-    for (int k = lanes; k < kLanes; ++k) out[k] = 0.5;
-    return out;
-  }
+// vector exp spends a division per call, which made it the kernel's bottleneck. The values are
+// independent, so a call over all hidden units of a block runs at SIMD throughput.
+inline void sigmoid_vector(const double* in, double* result, int count) {
   constexpr double kLog2e = 1.4426950408889634074;
   constexpr double kLn2Hi = 6.93147180369123816490e-01;  // ln 2, upper bits (exact times n)
   constexpr double kLn2Lo = 1.90821492927058770002e-10;  // ln 2 - kLn2Hi
   // Adding 1.5 * 2^52 rounds to the nearest integer and leaves n in the low mantissa bits;
   // this vectorises where std::floor and std::bit_cast do not (GCC 12).
   constexpr double kRoundMagic = 6755399441055744.0;
-  const double* in = x.data();
-  double* result = out.data();
-  for (int k = 0; k < kLanes; ++k) {
+  for (int k = 0; k < count; ++k) {
     const double neg = -in[k];
     const double t = neg < -700.0 ? -700.0 : (neg > 700.0 ? 700.0 : neg);
     const double shifted = mul_add(t, kLog2e, kRoundMagic);
@@ -141,7 +121,24 @@ inline Lane sigmoid(const Lane& x, MathMode math, int lanes) {
     std::memcpy(&scale, &bits, sizeof scale);
     result[k] = 1.0 / (1.0 + p * scale);
   }
-  return out;
+}
+
+// The logistic function with libm's exp, as the listing: only the first `lanes` lanes of each
+// block of kLanes values are computed, since libm is paid per lane, not per vector; the rest of
+// a part-filled block is stale.
+inline void sigmoid_libm(const double* in, double* result, int count, int lanes) {
+  for (int base = 0; base < count; base += kLanes) {
+    for (int k = 0; k < lanes; ++k) result[base + k] = 1.0 / (1.0 + std::exp(-in[base + k]));
+    for (int k = lanes; k < kLanes; ++k) result[base + k] = 0.5;
+  }
+}
+
+// Bitwise equality of two lanes, lane by lane (+0 and -0 differ): a repeat must be exact.
+inline void same_bits(const Lane& a, const Lane& b, bool* same) {
+  std::uint64_t ua[kLanes], ub[kLanes];
+  std::memcpy(ua, a.data(), sizeof ua);
+  std::memcpy(ub, b.data(), sizeof ub);
+  for (int k = 0; k < kLanes; ++k) same[k] = same[k] && ua[k] == ub[k];
 }
 
 // Input slots of the network (NetworkShape order).
@@ -164,75 +161,111 @@ struct EpisodeSetup {
   const double* buffer = nullptr;  // network.buffer = persistent: the delay slots
 };
 
-struct KernelState final : CoverageCells {
+// Column (or row) range whose closed interval [i*cell, (i+1)*cell] contains v.
+inline void cell_range(double v, double cell, int count, int& first, int& last) {
+  int i = static_cast<int>(v / cell);
+  i = std::clamp(i, 0, count - 1);
+  if (i * cell > v && i > 0) --i;  // guard against the division rounding up
+  if ((i + 1) * cell < v && i + 1 < count) ++i;
+  first = last = i;
+  if (i > 0 && v == i * cell) first = i - 1;
+  if (i + 1 < count && v == (i + 1) * cell) last = i + 1;
+}
+
+// The per-lane coverage bitmaps that the fitness tasks mark and clear.
+struct CoverageMap {
+  double cell = 1;
+  int columns = 0, rows = 0, words_per_lane = 0;
+  std::vector<std::uint64_t> visited;  // [slot][word]
+
+  explicit CoverageMap(const WorldConfig& world)
+      : cell(world.cell),
+        columns(world.columns()),
+        rows(world.rows()),
+        words_per_lane((world.columns() * world.rows() + 63) / 64) {}
+
+  void resize(std::size_t slots) { visited.assign(slots * words_per_lane, 0); }
+  std::uint64_t* bits(int slot) {
+    return &visited[static_cast<std::size_t>(slot) * words_per_lane];
+  }
+  int mark(int slot, double px, double py) {
+    int c0, c1, r0, r1;
+    cell_range(px, cell, columns, c0, c1);
+    cell_range(py, cell, rows, r0, r1);
+    std::uint64_t* b = bits(slot);
+    int added = 0;
+    for (int r = r0; r <= r1; ++r)
+      for (int c = c0; c <= c1; ++c) {
+        const int index = r * columns + c;
+        const std::uint64_t mask = std::uint64_t{1} << (index & 63);
+        if (!(b[index >> 6] & mask)) {
+          b[index >> 6] |= mask;
+          ++added;
+        }
+      }
+    return added;
+  }
+  void clear(int slot) { std::fill_n(bits(slot), words_per_lane, 0); }
+  void move_slot(int from, int to) { std::copy_n(bits(from), words_per_lane, bits(to)); }
+};
+
+// What a lane's last move says about its next ones (see detect_repeats).
+enum Repeat : std::uint8_t { kChanging = 0, kFixedPoint = 1, kSpinInFreeSpace = 2 };
+
+struct KernelState {
   // Model constants.
   ModelConfig config;
   NetworkShape shape;
   int inputs = 0, hidden = 0;
-  int columns = 0, rows = 0, words_per_lane = 0, target = 0;
   double cos_whisker = 1, sin_whisker = 0;
+  double whisker_reach = 0;  // bound on a whisker point's distance from the centre
 
   // Lane storage; slot s lives in block s / kLanes, lane s % kLanes.
   int blocks = 0;
   std::vector<Lane> in;                           // [block][input]
+  std::vector<Lane> prev_in;                      // [block][input] the inputs of the last step
   std::vector<Lane> w_ih;                         // [block][input][hidden]
   std::vector<Lane> w_ho;                         // [block][hidden][output]
   std::vector<Lane> x, y, heading, cos_h, sin_h;  // [block]
   std::vector<Lane> charged;                      // [block] 1 where the charger test holds, else 0
   std::vector<Lane> mark_x, mark_y;               // [block] the point a move marks cells at
+  std::vector<Lane> turn;                         // [block] the last step's heading change
   std::vector<Lane> hidden_act;                   // scratch, [hidden]
 
   // Per-slot scalar state.
   std::vector<int> particle;             // which result this slot writes
   std::vector<const NoiseTable*> noise;  // robust episodes only
   std::vector<int> tick;                 // moves made in this evaluation
-  std::vector<std::uint64_t> visited;    // [slot][word] coverage bitmap
-  std::unique_ptr<EpisodeTask> task;     // the fitness function's bookkeeping
+  std::vector<std::uint8_t> repeat;      // [slot] Repeat of the last move
+  CoverageMap cells;
+  EpisodeTask task;  // the fitness function's bookkeeping
   // The state each row ended in (all inputs, heading, charger flag), for carried evaluations.
   std::vector<double> end_inputs, end_heading, end_charged;
   bool noisy = false;  // some slot of this run has a noise table
   int live = kLanes;   // lanes of the block being stepped that are in use
+  // Skip the exact repeats of a lane's last move (off while recording a path or with noise).
+  bool skip_repeats = true;
 
-  // The robust wrapper's settings (fitness.function = robust).
-  bool robust = false;
-  int episodes = 1, max_moves = 0;
-  bool random_start = true;
-  double start_low = 0, start_high = 0, sensor_sd = 0, flip_p = 0, motor_sd = 0;
+  // The robust wrapper's protocol (fitness.function = robust).
+  std::optional<RobustProtocol> robust;
+  int max_moves = 0;
 
-  explicit KernelState(const ModelConfig& model)
-      : config(model), shape(NetworkShape::from(model.network)) {
+  KernelState(const ModelConfig& model, FitnessPlan plan)
+      : config(model),
+        shape(NetworkShape::from(model.network)),
+        cells(model.world),
+        task(std::move(plan.task)),
+        robust(plan.robust) {
     inputs = shape.inputs();
     hidden = shape.hidden;
-    columns = model.world.columns();
-    rows = model.world.rows();
-    words_per_lane = (columns * rows + 63) / 64;
-    target = model.coverage_target();
     cos_whisker = std::cos(model.robot.whisker_angle);
     sin_whisker = std::sin(model.robot.whisker_angle);
+    whisker_reach = model.robot.whisker_length * (1 + 1e-9) +
+                    1e-9 * (1 + model.world.width + model.world.height);
     hidden_act.resize(hidden);
-    const FitnessFunction* f = find_fitness_function(model.fitness.function);
-    if (f && !f->make_task) {  // a wrapper (robust): the per-lane task is its base's
-      ModelConfig base = model;
-      base.fitness.function = fitness_text(model, "base");
-      f = find_fitness_function(base.fitness.function);
-    }
-    if (!f || !f->make_task)
-      throw std::invalid_argument("Evaluator: no task for " + model.fitness.function);
-    task = f->make_task(model);
-    if (model.fitness.function == "robust") {
-      robust = true;
-      episodes = static_cast<int>(fitness_real(model, "episodes"));
-      random_start = fitness_bool(model, "random_start");
-      start_low = fitness_real(model, "start_low");
-      start_high = fitness_real(model, "start_high");
-      sensor_sd = fitness_real(model, "sensor_noise");
-      flip_p = fitness_real(model, "whisker_flip");
-      motor_sd = fitness_real(model, "motor_noise");
-      max_moves = fitness_text(model, "base") == "battery"
-                      ? static_cast<int>(fitness_real(model, "horizon"))
-                      : model.fitness.coverage_steps + model.fitness.charge_steps;
-    }
+    max_moves = std::visit([](const auto& t) { return t.max_moves(); }, task);
   }
+  explicit KernelState(const ModelConfig& model) : KernelState(model, fitness_plan(model)) {}
 
   // Episode k of the episodes keyed `key`: a start pose and the noise of every step, drawn from
   // xoshiro256** seeded with splitmix64(key ^ splitmix64(k + 1)). Draw order: the start x, y
@@ -245,10 +278,10 @@ struct KernelState final : CoverageCells {
       return sd * std::sqrt(-2.0 * std::log(u1)) * std::cos(kTwoPi * u2);
     };
     setup.start = config.world.start;
-    if (random_start) {
+    if (robust->random_start) {
       for (int attempt = 0;; ++attempt) {
-        setup.start.x = rng.uniform(start_low, start_high);
-        setup.start.y = rng.uniform(start_low, start_high);
+        setup.start.x = rng.uniform(robust->start_low, robust->start_high);
+        setup.start.y = rng.uniform(robust->start_low, robust->start_high);
         bool blocked = false;
         for (const Rect& o : config.world.obstacles)
           blocked = blocked || o.contains(setup.start.x, setup.start.y);
@@ -263,12 +296,12 @@ struct KernelState final : CoverageCells {
     table.flip_left.resize(n);
     table.flip_right.resize(n);
     for (std::size_t t = 0; t < n; ++t) {
-      table.dx[t] = gauss(sensor_sd);
-      table.dy[t] = gauss(sensor_sd);
-      table.flip_left[t] = rng.uniform01() < flip_p;
-      table.flip_right[t] = rng.uniform01() < flip_p;
-      table.motor_left[t] = gauss(motor_sd);
-      table.motor_right[t] = gauss(motor_sd);
+      table.dx[t] = gauss(robust->sensor_sd);
+      table.dy[t] = gauss(robust->sensor_sd);
+      table.flip_left[t] = rng.uniform01() < robust->flip_p;
+      table.flip_right[t] = rng.uniform01() < robust->flip_p;
+      table.motor_left[t] = gauss(robust->motor_sd);
+      table.motor_right[t] = gauss(robust->motor_sd);
     }
     setup.noise = &table;
   }
@@ -288,6 +321,7 @@ struct KernelState final : CoverageCells {
     std::vector<EpisodeResult> sum(count), one(count);
     std::vector<NoiseTable> tables(distinct.size());
     std::vector<EpisodeSetup> by_key(distinct.size()), setups(count);
+    const int episodes = robust->episodes;
     for (int k = 0; k < episodes; ++k) {
       for (std::size_t d = 0; d < distinct.size(); ++d)
         draw_episode(distinct[d], k, by_key[d], tables[d]);
@@ -323,16 +357,18 @@ struct KernelState final : CoverageCells {
   void reserve(int count) {
     blocks = (count + kLanes - 1) / kLanes;
     in.assign(static_cast<std::size_t>(blocks) * inputs, Lane::Zero());
+    prev_in.assign(static_cast<std::size_t>(blocks) * inputs, Lane::Zero());
     w_ih.assign(static_cast<std::size_t>(blocks) * inputs * hidden, Lane::Zero());
     w_ho.assign(static_cast<std::size_t>(blocks) * hidden * NetworkShape::kOutputs, Lane::Zero());
-    for (auto* v : {&x, &y, &heading, &cos_h, &sin_h, &charged, &mark_x, &mark_y})
+    for (auto* v : {&x, &y, &heading, &cos_h, &sin_h, &charged, &mark_x, &mark_y, &turn})
       v->assign(blocks, Lane::Zero());
     const std::size_t slots = static_cast<std::size_t>(blocks) * kLanes;
     particle.assign(slots, -1);
     noise.assign(slots, nullptr);
     tick.assign(slots, 0);
-    visited.assign(slots * words_per_lane, 0);
-    task->resize(static_cast<int>(slots));
+    repeat.assign(slots, kChanging);
+    cells.resize(slots);
+    std::visit([&](auto& t) { t.resize(static_cast<int>(slots)); }, task);
   }
 
   // Loads a network into a slot and resets everything an evaluation starts from.
@@ -355,10 +391,14 @@ struct KernelState final : CoverageCells {
     particle[slot] = which;
     noise[slot] = setup.noise;
     tick[slot] = 0;
-    task->start(slot);
-    lane_in[kBattery][k] = task->battery_input(slot);
-    std::fill_n(visited.begin() + static_cast<std::ptrdiff_t>(slot) * words_per_lane,
-                words_per_lane, 0);
+    repeat[slot] = kChanging;
+    std::visit(
+        [&](auto& t) {
+          t.start(slot);
+          lane_in[kBattery][k] = t.battery_input(slot);
+        },
+        task);
+    cells.clear(slot);
   }
 
   // An angle brought back into [0, 2 pi) by the configured rule.
@@ -482,25 +522,85 @@ struct KernelState final : CoverageCells {
     for (int k = 0; k < kLanes; ++k) out[k] = hit[k];
   }
 
+  // The input sums of hidden units h .. h + kUnits - 1 of a block, each in input order, kept in
+  // registers while the inputs stream past.
+  template <MathMode kMath, int kUnits>
+  void hidden_sums(const Lane* lane_in, const double* wi, double* act, int h) const {
+    const int stride = hidden * kLanes;  // one input's weights of every hidden unit
+    double acc[kUnits][kLanes];
+    const double* x0 = lane_in[0].data();
+    for (int u = 0; u < kUnits; ++u)
+      for (int k = 0; k < kLanes; ++k) acc[u][k] = wi[(h + u) * kLanes + k] * x0[k];
+    for (int i = 1; i < inputs; ++i) {
+      const double* xi = lane_in[i].data();
+      const double* w = wi + static_cast<std::size_t>(i) * stride + h * kLanes;
+      for (int u = 0; u < kUnits; ++u)
+        for (int k = 0; k < kLanes; ++k) {
+          // The vector mode fuses the multiply-add (std::fma, exact on every CPU); libm mode
+          // rounds twice, exactly as the listing's plain loop.
+          if constexpr (kMath == MathMode::vector)
+            acc[u][k] = mul_add(w[u * kLanes + k], xi[k], acc[u][k]);
+          else
+            acc[u][k] += w[u * kLanes + k] * xi[k];
+        }
+    }
+    for (int u = 0; u < kUnits; ++u)
+      for (int k = 0; k < kLanes; ++k) act[(h + u) * kLanes + k] = acc[u][k];
+  }
+
+  // The network's outputs for one block: hidden units first, all of them side by side (each
+  // sum in input order), so the sums and the logistic functions are independent SIMD streams.
+  template <MathMode kMath>
+  void forward(int b, Lane& out0, Lane& out1) {
+    const Lane* lane_in = &in[static_cast<std::size_t>(b) * inputs];
+    const double* wi = w_ih[static_cast<std::size_t>(b) * inputs * hidden].data();
+    const double* wo = w_ho[static_cast<std::size_t>(b) * hidden * NetworkShape::kOutputs].data();
+    double* act = hidden_act[0].data();
+    const int count = hidden * kLanes;
+    int h = 0;
+    for (; h + 4 <= hidden; h += 4) hidden_sums<kMath, 4>(lane_in, wi, act, h);
+    for (; h < hidden; ++h) hidden_sums<kMath, 1>(lane_in, wi, act, h);
+    if constexpr (kMath == MathMode::vector)
+      sigmoid_vector(act, act, count);
+    else
+      sigmoid_libm(act, act, count, live);
+    double o0[kLanes], o1[kLanes];
+    for (int k = 0; k < kLanes; ++k) {
+      o0[k] = wo[k] * act[k];
+      o1[k] = wo[kLanes + k] * act[k];
+    }
+    for (int h = 1; h < hidden; ++h) {
+      const double* a = act + h * kLanes;
+      const double* w0 = wo + (2 * h) * kLanes;
+      const double* w1 = wo + (2 * h + 1) * kLanes;
+      for (int k = 0; k < kLanes; ++k) {
+        if constexpr (kMath == MathMode::vector) {
+          o0[k] = mul_add(w0[k], a[k], o0[k]);
+          o1[k] = mul_add(w1[k], a[k], o1[k]);
+        } else {
+          o0[k] += w0[k] * a[k];
+          o1[k] += w1[k] * a[k];
+        }
+      }
+    }
+    if constexpr (kMath == MathMode::vector) {
+      sigmoid_vector(o0, out0.data(), kLanes);
+      sigmoid_vector(o1, out1.data(), kLanes);
+    } else {
+      sigmoid_libm(o0, out0.data(), kLanes, live);
+      sigmoid_libm(o1, out1.data(), kLanes, live);
+    }
+  }
+
   // Network forward, delay lines, kinematics and sensors for one block.
   void step_block(int b) {
     Lane* lane_in = &in[static_cast<std::size_t>(b) * inputs];
-    const Lane* wi = &w_ih[static_cast<std::size_t>(b) * inputs * hidden];
-    const Lane* wo = &w_ho[static_cast<std::size_t>(b) * hidden * NetworkShape::kOutputs];
-    const MathMode math = config.numerics.math;
-    for (int h = 0; h < hidden; ++h) {
-      Lane sum = wi[h] * lane_in[0];
-      for (int i = 1; i < inputs; ++i) accumulate(sum, wi[i * hidden + h], lane_in[i], math);
-      hidden_act[h] = sigmoid(sum, math, live);
-    }
-    Lane out0 = wo[0] * hidden_act[0];
-    Lane out1 = wo[1] * hidden_act[0];
-    for (int h = 1; h < hidden; ++h) {
-      accumulate(out0, wo[h * 2], hidden_act[h], math);
-      accumulate(out1, wo[h * 2 + 1], hidden_act[h], math);
-    }
-    out0 = sigmoid(out0, math, live);
-    out1 = sigmoid(out1, math, live);
+    std::copy_n(lane_in, inputs, &prev_in[static_cast<std::size_t>(b) * inputs]);
+    Lane out0, out1;
+    if (config.numerics.math == MathMode::vector)
+      forward<MathMode::vector>(b, out0, out1);
+    else
+      forward<MathMode::libm>(b, out0, out1);
     // Delay lines hold the sigmoid outputs, most recent first.
     if (config.network.delay_lines == DelayLines::text) {
       for (int d = shape.delay - 1; d >= 1; --d) {
@@ -522,7 +622,8 @@ struct KernelState final : CoverageCells {
     Lane left = 2.0 * out0 - 1.0;
     Lane right = 2.0 * out1 - 1.0;
     if (noisy) apply_motor_noise(b, left, right);
-    Lane h = heading[b] + (right - left) / config.robot.wheelbase;
+    turn[b] = (right - left) / config.robot.wheelbase;
+    Lane h = heading[b] + turn[b];
     const double two_pi = 2 * config.robot.pi;
     double dist[kLanes];
     if (config.robot.heading_wrap == HeadingWrap::wrap) {
@@ -537,6 +638,7 @@ struct KernelState final : CoverageCells {
       const double back = faster ? (l < r ? l : r) : (l > r ? l : r);
       dist[k] = (l > 0.0 && r > 0.0) ? (l < r ? l : r) : (l < 0.0 && r < 0.0) ? back : 0.0;
     }
+    const Lane old_heading = heading[b];
     heading[b] = h;
     heading_vector(b);
     const double* c = cos_h[b].data();
@@ -596,7 +698,65 @@ struct KernelState final : CoverageCells {
       py[k] = ny[k];
     }
     sense(b);
-    if (noisy) apply_sensor_noise(b);
+    if (noisy) {
+      apply_sensor_noise(b);
+      return;
+    }
+    if (skip_repeats) detect_repeats(b, dist, old_heading);
+  }
+
+  // Which lanes of a block will repeat their last move exactly, as long as the fitness task
+  // does not change the battery input (checked by the caller). Equal inputs give equal outputs,
+  // so the robot makes the same wheel commands again. A lane is at a fixed point when its pose
+  // did not change (a wall or obstacle stopped it, or it neither moves nor turns): every later
+  // step is the same. A lane spins in free space when it turns in place (distance 0) farther
+  // than a whisker's reach from every wall and obstacle: only its heading changes, and no
+  // whisker can touch whatever the heading.
+  void detect_repeats(int b, const double* dist, const Lane& old_heading) {
+    const Lane* now = &in[static_cast<std::size_t>(b) * inputs];
+    const Lane* before = &prev_in[static_cast<std::size_t>(b) * inputs];
+    bool same[kLanes], fixed[kLanes], free[kLanes];
+    for (int k = 0; k < kLanes; ++k) same[k] = fixed[k] = true;
+    for (int i = kDx; i < inputs; ++i) same_bits(now[i], before[i], same);
+    same_bits(heading[b], old_heading, fixed);
+    const double* px = x[b].data();
+    const double* py = y[b].data();
+    const double* dx = now[kDx].data();
+    const double* dy = now[kDy].data();
+    const double reach = whisker_reach;
+    const double width = config.world.width, height = config.world.height;
+    for (int k = 0; k < kLanes; ++k)
+      free[k] = px[k] - reach >= 0.0 && px[k] + reach <= width && py[k] - reach >= 0.0 &&
+                py[k] + reach <= height;
+    for (const Rect& o : config.world.obstacles) {
+      const double x0 = o.x0 - reach, x1 = o.x1 + reach, y0 = o.y0 - reach, y1 = o.y1 + reach;
+      for (int k = 0; k < kLanes; ++k)
+        free[k] = free[k] && (px[k] < x0 || px[k] > x1 || py[k] < y0 || py[k] > y1);
+    }
+    std::uint8_t* out = &repeat[static_cast<std::size_t>(b) * kLanes];
+    for (int k = 0; k < kLanes; ++k) {
+      const bool still = same[k] && dx[k] == 0.0 && dy[k] == 0.0;
+      out[k] = !still                        ? kChanging
+               : fixed[k]                    ? kFixedPoint
+               : (dist[k] == 0.0 && free[k]) ? kSpinInFreeSpace
+                                             : kChanging;
+    }
+  }
+
+  // The heading after `moves` more turns of the lane's last turn, by the kernel's own rule.
+  double advance_heading(double h, double step, int moves) const {
+    const double two_pi = 2 * config.robot.pi;
+    if (config.robot.heading_wrap == HeadingWrap::wrap) {
+      const double inverse = 1.0 / two_pi;
+      for (int m = 0; m < moves; ++m) {
+        h = h + step;
+        h = h - two_pi * std::floor(h * inverse);
+        h = h >= two_pi ? h - two_pi : h;
+      }
+      return h;
+    }
+    for (int m = 0; m < moves; ++m) h = wrap_angle(h + step);
+    return h;
   }
 
   // The noise of the lane's current step, or null (no table, or a finished lane's stale copy).
@@ -631,43 +791,10 @@ struct KernelState final : CoverageCells {
     }
   }
 
-  // Column (or row) range whose closed interval [i*cell, (i+1)*cell] contains v.
-  static void cell_range(double v, double cell, int count, int& first, int& last) {
-    int i = static_cast<int>(v / cell);
-    i = std::clamp(i, 0, count - 1);
-    if (i * cell > v && i > 0) --i;  // guard against the division rounding up
-    if ((i + 1) * cell < v && i + 1 < count) ++i;
-    first = last = i;
-    if (i > 0 && v == i * cell) first = i - 1;
-    if (i + 1 < count && v == (i + 1) * cell) last = i + 1;
-  }
-
-  int mark(int slot, double px, double py) override {
-    int c0, c1, r0, r1;
-    const double cell = config.world.cell;
-    cell_range(px, cell, columns, c0, c1);
-    cell_range(py, cell, rows, r0, r1);
-    std::uint64_t* bits = &visited[static_cast<std::size_t>(slot) * words_per_lane];
-    int added = 0;
-    for (int r = r0; r <= r1; ++r)
-      for (int c = c0; c <= c1; ++c) {
-        const int index = r * columns + c;
-        const std::uint64_t mask = std::uint64_t{1} << (index & 63);
-        if (!(bits[index >> 6] & mask)) {
-          bits[index >> 6] |= mask;
-          ++added;
-        }
-      }
-    return added;
-  }
-
-  void clear(int slot) override {
-    std::fill_n(visited.begin() + static_cast<std::ptrdiff_t>(slot) * words_per_lane,
-                words_per_lane, 0);
-  }
-
   // The fitness task's bookkeeping after a move; returns true when the evaluation is over.
-  bool after_move(int slot) {
+  // Exact repeats of the move that the task would only count are skipped at once.
+  template <class Task>
+  bool after_move(Task& task, int slot) {
     const int b = slot / kLanes, k = slot % kLanes;
     MoveInfo move;
     move.x = x[b][k];
@@ -687,9 +814,18 @@ struct KernelState final : CoverageCells {
     }
     move.charged = charged[b][k] > 0;
     ++tick[slot];
-    const bool done = task->after_move(slot, move, *this);
-    in[static_cast<std::size_t>(b) * inputs + kBattery][k] = task->battery_input(slot);
-    return done;
+    const bool done = task.after_move(slot, move, cells);
+    const double battery = task.battery_input(slot);
+    in[static_cast<std::size_t>(b) * inputs + kBattery][k] = battery;
+    if (done || repeat[slot] == kChanging) return done;
+    if (battery != prev_in[static_cast<std::size_t>(b) * inputs + kBattery][k]) return false;
+    const int moves = task.idle_moves(slot, move.charged);
+    if (moves == 0) return false;
+    if (repeat[slot] == kSpinInFreeSpace)
+      heading[b][k] = advance_heading(heading[b][k], turn[b][k], moves);
+    tick[slot] += moves;
+    task.skip_moves(slot, moves);
+    return false;
   }
 
   // Moves slot `from` into slot `to` (both state and weights).
@@ -701,16 +837,17 @@ struct KernelState final : CoverageCells {
             v[static_cast<std::size_t>(bf) * per_block + j][kf];
     };
     copy_lanes(in, inputs);
+    copy_lanes(prev_in, inputs);
     copy_lanes(w_ih, inputs * hidden);
     copy_lanes(w_ho, hidden * NetworkShape::kOutputs);
-    for (auto* v : {&x, &y, &heading, &cos_h, &sin_h, &charged, &mark_x, &mark_y})
+    for (auto* v : {&x, &y, &heading, &cos_h, &sin_h, &charged, &mark_x, &mark_y, &turn})
       (*v)[bt][kt] = (*v)[bf][kf];
     particle[to] = particle[from];
     noise[to] = noise[from];
     tick[to] = tick[from];
-    task->move_slot(from, to);
-    std::copy_n(visited.begin() + static_cast<std::ptrdiff_t>(from) * words_per_lane,
-                words_per_lane, visited.begin() + static_cast<std::ptrdiff_t>(to) * words_per_lane);
+    repeat[to] = repeat[from];
+    std::visit([&](auto& t) { t.move_slot(from, to); }, task);
+    cells.move_slot(from, to);
   }
 
   void capture_end(int slot) {
@@ -791,6 +928,13 @@ struct KernelState final : CoverageCells {
   template <bool kRecord>
   void run(std::span<const double> positions, std::span<EpisodeResult> results,
            std::vector<PathPoint>* path, std::span<const EpisodeSetup> setups = {}) {
+    std::visit([&](auto& t) { run_task<kRecord>(t, positions, results, path, setups); }, task);
+  }
+
+  // The lane loop, compiled for each task type.
+  template <bool kRecord, class Task>
+  void run_task(Task& task, std::span<const double> positions, std::span<EpisodeResult> results,
+                std::vector<PathPoint>* path, std::span<const EpisodeSetup> setups) {
     const int count = static_cast<int>(results.size());
     const std::size_t dim = static_cast<std::size_t>(shape.weight_count());
     if (positions.size() != count * dim)
@@ -803,6 +947,9 @@ struct KernelState final : CoverageCells {
       noisy = noisy || setup.noise != nullptr;
       load(p, p, positions.subspan(p * dim, dim), setup);
     }
+    // A recorded path has one point per move, so it takes every move; with noise no two moves
+    // are the same.
+    skip_repeats = !kRecord && !noisy;
     for (int b = 0; b < blocks; ++b) initial_sensors(b);
     for (int p = 0; p < count && !setups.empty(); ++p) {
       if (!setups[p].carried_inputs) continue;
@@ -822,10 +969,10 @@ struct KernelState final : CoverageCells {
       }
       live = kLanes;
       for (int slot = active - 1; slot >= 0; --slot) {
-        const bool done = after_move(slot);
-        if constexpr (kRecord) path->push_back({x[0][0], y[0][0], task->phase(0)});
+        const bool done = after_move(task, slot);
+        if constexpr (kRecord) path->push_back({x[0][0], y[0][0], task.phase(0)});
         if (!done) continue;
-        results[particle[slot]] = task->result(slot);
+        results[particle[slot]] = task.result(slot);
         capture_end(slot);
         --active;
         if (slot != active) move_slot(active, slot);
@@ -847,9 +994,9 @@ void Evaluator::evaluate(std::span<const double> positions, std::span<EpisodeRes
                          std::span<const std::uint64_t> episode_keys) {
   const bool stateful = state_->config.fitness.state == EvaluationState::carried ||
                         state_->config.network.buffer == RecurrentBuffer::persistent;
-  if (stateful && !state_->robust)
+  if (stateful && !state_->robust.has_value())
     state_->run_stateful(positions, results);
-  else if (!state_->robust)
+  else if (!state_->robust.has_value())
     state_->run<false>(positions, results, nullptr);
   else
     state_->run_robust<false>(positions, results, nullptr, episode_keys);
@@ -877,7 +1024,7 @@ EpisodeResult Evaluator::evaluate_one(std::span<const double> weights, std::vect
                                       std::uint64_t episode_key) {
   EpisodeResult result;
   const std::span<EpisodeResult> one(&result, 1);
-  if (state_->robust) {
+  if (state_->robust.has_value()) {
     const std::uint64_t keys[1] = {episode_key};
     if (path)
       state_->run_robust<true>(weights, one, path, keys);

@@ -124,10 +124,9 @@ TEST(Battery, DrivingAwayDepletesWhenTheLevelReachesZero) {
   EXPECT_DOUBLE_EQ(r.fitness, 20 + 0.05 * steps);
 }
 
-class CountingCells final : public CoverageCells {
- public:
-  int mark(int, double, double) override { return 1; }
-  void clear(int) override { ++clears; }
+struct CountingCells {
+  int mark(int, double, double) { return 1; }
+  void clear(int) { ++clears; }
   int clears = 0;
 };
 
@@ -137,29 +136,29 @@ TEST(Battery, RecoveredCellsCountAfreshAfterARechargeToFull) {
   set(c, "fitness.recover_cells", "true");
   set(c, "fitness.drain_per_step", "0.1");
   set(c, "fitness.recharge_per_step", "0.3");
-  const auto task = find_fitness_function("battery")->make_task(c);
-  task->resize(1);
-  task->start(0);
+  BatteryTask task(c);
+  task.resize(1);
+  task.start(0);
   CountingCells cells;
   MoveInfo away, home;
   home.charged = true;
   // 1 -> 0.9 -> ... -> 0.4 (below 0.5), then in the charger +0.2 net per step back to 1.
-  for (int i = 0; i < 6; ++i) EXPECT_FALSE(task->after_move(0, away, cells));
-  EXPECT_NEAR(task->battery_input(0), 2 * 0.4 - 1, 1e-12);
+  for (int i = 0; i < 6; ++i) EXPECT_FALSE(task.after_move(0, away, cells));
+  EXPECT_NEAR(task.battery_input(0), 2 * 0.4 - 1, 1e-12);
   EXPECT_EQ(cells.clears, 0);
-  for (int i = 0; i < 3; ++i) task->after_move(0, home, cells);
+  for (int i = 0; i < 3; ++i) task.after_move(0, home, cells);
   EXPECT_EQ(cells.clears, 1);  // full again after the drop: every cell counts afresh
-  task->after_move(0, home, cells);
+  task.after_move(0, home, cells);
   EXPECT_EQ(cells.clears, 1);  // staying full is no new recovery
-  EXPECT_EQ(task->result(0).cells, 10);
+  EXPECT_EQ(task.result(0).cells, 10);
   // Without the option, no recovery.
   set(c, "fitness.recover_cells", "false");
-  const auto plain = find_fitness_function("battery")->make_task(c);
-  plain->resize(1);
-  plain->start(0);
+  BatteryTask plain(c);
+  plain.resize(1);
+  plain.start(0);
   CountingCells other;
-  for (int i = 0; i < 6; ++i) plain->after_move(0, away, other);
-  for (int i = 0; i < 4; ++i) plain->after_move(0, home, other);
+  for (int i = 0; i < 6; ++i) plain.after_move(0, away, other);
+  for (int i = 0; i < 4; ++i) plain.after_move(0, home, other);
   EXPECT_EQ(other.clears, 0);
 }
 

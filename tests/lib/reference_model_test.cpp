@@ -209,5 +209,56 @@ TEST(Batching, ANetworkGivesTheSameResultAloneAndInABatch) {
   for (int p = 0; p < n; ++p) EXPECT_EQ(batch_reversed[n - 1 - p], batch[p]);
 }
 
+// The kernel skips the exact repeats of a move (a robot at a fixed point, or spinning in place
+// far from every wall) at once. A recorded path takes every move one by one, so evaluating with
+// a path is the step-by-step reference for the skipping: both must give the same results, for
+// the text's and the listing's model, every delay, and controllers that mostly spin (weights
+// U(-0.5, 0.5), as PSO starts) or drive (U(-3, 3)), from the start in the charger and from one
+// outside it (where the heading a spin ends with decides the charge phase).
+TEST(Repeats, SkippingExactRepeatsChangesNoResult) {
+  ModelConfig listing;
+  listing.world.coverage_point = CoveragePoint::before_clamp;
+  listing.world.charger_test = ChargerTest::region;
+  listing.robot.pi = 3.14159265;
+  listing.robot.heading_wrap = HeadingWrap::reflect;
+  listing.robot.whiskers = WhiskerSides::listing;
+  listing.robot.reverse = ReverseRule::faster;
+  listing.robot.initial_sensors = InitialSensors::off;
+  listing.network.delay_lines = DelayLines::listing;
+  listing.network.battery_input = BatteryInput::listing;
+  listing.network.ir_input = IrInput::zero;
+  listing.numerics.math = MathMode::libm;
+  listing.fitness.coverage_target = 100;
+  listing.fitness.coverage_test = CoverageTest::exactly;
+  for (const bool text : {true, false})
+    for (const int delay : {0, 1, 2})
+      for (const double scale : {0.5, 3.0})
+        for (const Pose start : {Pose{10, 10, 0}, Pose{60, 30, 1}}) {
+          ModelConfig c = text ? ModelConfig{} : listing;
+          c.world.start = start;
+          c.fitness.coverage_steps = 1500;
+          c.fitness.charge_steps = 1500;
+          c.network.delay = delay;
+          Evaluator evaluator(c);
+          const int n = 12;
+          Rng rng(static_cast<std::uint64_t>(100 * delay + 10 * scale + text));
+          std::vector<double> positions(n * evaluator.shape().weight_count());
+          for (double& v : positions) v = rng.uniform(-scale, scale);
+          std::vector<EpisodeResult> batch(n);
+          evaluator.evaluate(positions, batch);
+          const std::size_t dim = evaluator.shape().weight_count();
+          for (int p = 0; p < n; ++p) {
+            std::vector<PathPoint> path;
+            const EpisodeResult stepwise =
+                evaluator.evaluate_one(std::span(positions).subspan(p * dim, dim), &path);
+            EXPECT_EQ(stepwise, batch[p])
+                << (text ? "text" : "listing") << " delay " << delay << " scale " << scale
+                << " start x " << start.x << " particle " << p;
+            EXPECT_EQ(static_cast<int>(path.size()),
+                      stepwise.steps_coverage + stepwise.steps_charge);
+          }
+        }
+}
+
 }  // namespace
 }  // namespace mightysim

@@ -4,72 +4,29 @@
 // fitness = cells counted + survival_weight * steps survived.
 #include <fmt/core.h>
 
-#include <algorithm>
-#include <cmath>
-
 #include "mightysim/error.hpp"
 #include "mightysim/fitness.hpp"
 
 namespace mightysim {
-namespace {
 
-struct BatteryState {
-  double level = 1;
-  int steps = 0;
-  int counted = 0;       // cells counted, including recounts after recoveries
-  bool dropped = false;  // fell below 0.5 since the last recovery
-  Phase last = Phase::coverage;
-};
+BatteryTask::BatteryTask(const ModelConfig& c)
+    : drain_step_(fitness_real(c, "drain_per_step")),
+      drain_unit_(fitness_real(c, "drain_per_unit")),
+      recharge_(fitness_real(c, "recharge_per_step")),
+      horizon_(static_cast<int>(fitness_real(c, "horizon"))),
+      survival_weight_(fitness_real(c, "survival_weight")),
+      recover_(fitness_bool(c, "recover_cells")) {}
 
-class BatteryTask final : public TaskWithState<BatteryState> {
- public:
-  explicit BatteryTask(const ModelConfig& c)
-      : drain_step_(fitness_real(c, "drain_per_step")),
-        drain_unit_(fitness_real(c, "drain_per_unit")),
-        recharge_(fitness_real(c, "recharge_per_step")),
-        horizon_(static_cast<int>(fitness_real(c, "horizon"))),
-        survival_weight_(fitness_real(c, "survival_weight")),
-        recover_(fitness_bool(c, "recover_cells")) {}
-
-  double battery_input(int slot) const override { return 2 * state_[slot].level - 1; }
-
-  bool after_move(int slot, const MoveInfo& move, CoverageCells& cells) override {
-    BatteryState& s = state_[slot];
-    ++s.steps;
-    s.level -= drain_step_ + drain_unit_ * std::sqrt(move.dx * move.dx + move.dy * move.dy);
-    if (move.charged) s.level = std::min(1.0, s.level + recharge_);
-    if (s.level < 0.5) s.dropped = true;
-    // The room gets dirty again: a recharge to full after a drop below 0.5 resets every cell.
-    if (recover_ && s.dropped && s.level >= 1.0) {
-      cells.clear(slot);
-      s.dropped = false;
-    }
-    s.counted += cells.mark(slot, move.mark_x, move.mark_y);
-    s.last = s.level < 0.5 ? Phase::charge : Phase::coverage;
-    return s.level <= 0 || s.steps >= horizon_;
-  }
-
-  Phase phase(int slot) const override { return state_[slot].last; }
-
-  EpisodeResult result(int slot) const override {
-    const BatteryState& s = state_[slot];
-    EpisodeResult r;
-    r.cells = s.counted;
-    r.steps_coverage = s.steps;
-    r.coverage = s.counted;
-    r.charge = survival_weight_ * s.steps;
-    r.fitness = r.coverage + r.charge;
-    return r;
-  }
-
- private:
-  double drain_step_, drain_unit_, recharge_;
-  int horizon_;
-  double survival_weight_;
-  bool recover_;
-};
-
-}  // namespace
+EpisodeResult BatteryTask::result(int slot) const {
+  const BatteryState& s = state_[slot];
+  EpisodeResult r;
+  r.cells = s.counted;
+  r.steps_coverage = s.steps;
+  r.coverage = s.counted;
+  r.charge = survival_weight_ * s.steps;
+  r.fitness = r.coverage + r.charge;
+  return r;
+}
 
 FitnessFunction battery_function() {
   return {
@@ -97,7 +54,9 @@ FitnessFunction battery_function() {
           throw InputError(
               fmt::format("fitness.horizon = {}: must be in [1, 1e8]", fitness_text(c, "horizon")));
       },
-      [](const ModelConfig& c) { return std::make_unique<BatteryTask>(c); }};
+      [](const ModelConfig& c) {
+        return FitnessPlan{BatteryTask(c), {}};
+      }};
 }
 
 }  // namespace mightysim

@@ -1,5 +1,5 @@
 // charge_only: the return-to-charger phase of two_phase alone, from the start pose.
-#include "two_phase_task.hpp"
+#include "mightysim/fitness.hpp"
 
 namespace mightysim {
 
@@ -10,8 +10,7 @@ FitnessFunction charge_only_function() {
           {},
           nullptr,
           [](const ModelConfig& c) {
-            return std::make_unique<fitness_detail::TwoPhaseTask>(
-                c, fitness_detail::TwoPhaseOptions{false, true});
+            return FitnessPlan{TwoPhaseTask(c, TwoPhaseOptions{false, true}), {}};
           }};
 }
 

@@ -1,5 +1,5 @@
 // coverage_only: the coverage phase of two_phase alone, with the same budget and bonus.
-#include "two_phase_task.hpp"
+#include "mightysim/fitness.hpp"
 
 namespace mightysim {
 
@@ -10,8 +10,7 @@ FitnessFunction coverage_only_function() {
           {},
           nullptr,
           [](const ModelConfig& c) {
-            return std::make_unique<fitness_detail::TwoPhaseTask>(
-                c, fitness_detail::TwoPhaseOptions{true, false});
+            return FitnessPlan{TwoPhaseTask(c, TwoPhaseOptions{true, false}), {}};
           }};
 }
 

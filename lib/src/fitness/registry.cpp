@@ -21,6 +21,12 @@ const FitnessFunction* find_fitness_function(const std::string& name) {
   return nullptr;
 }
 
+FitnessPlan fitness_plan(const ModelConfig& config) {
+  const FitnessFunction* f = find_fitness_function(config.fitness.function);
+  if (!f) throw std::invalid_argument("no fitness function " + config.fitness.function);
+  return f->make_plan(config);
+}
+
 std::string fitness_text(const ModelConfig& config, const std::string& name) {
   if (const auto it = config.fitness.params.find(name); it != config.fitness.params.end())
     return it->second;

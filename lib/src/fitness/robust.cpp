@@ -1,6 +1,6 @@
 // robust: a base function averaged over K noisy episodes with random start poses. The episodes
 // themselves are run by the Evaluator (it owns the noise hooks of the kernel); this file holds
-// the function's parameters and their checks.
+// the function's parameters, their checks and the protocol it hands the kernel.
 #include <fmt/core.h>
 
 #include "mightysim/error.hpp"
@@ -36,7 +36,7 @@ FitnessFunction robust_function() {
       [](const ModelConfig& c) {
         const std::string base = fitness_text(c, "base");
         const FitnessFunction* f = find_fitness_function(base);
-        if (!f || !f->make_task)
+        if (!f || f->name == "robust")
           throw InputError(
               fmt::format("fitness.base = {}: must name a function other than robust", base));
         const double episodes = fitness_real(c, "episodes");
@@ -57,7 +57,20 @@ FitnessFunction robust_function() {
           throw InputError(fmt::format("fitness.whisker_flip = {}: must be in [0, 1]",
                                        fitness_text(c, "whisker_flip")));
       },
-      nullptr};
+      [](const ModelConfig& c) {
+        ModelConfig base = c;
+        base.fitness.function = fitness_text(c, "base");
+        FitnessPlan plan = fitness_plan(base);
+        RobustProtocol& robust = plan.robust.emplace();
+        robust.episodes = static_cast<int>(fitness_real(c, "episodes"));
+        robust.random_start = fitness_bool(c, "random_start");
+        robust.start_low = fitness_real(c, "start_low");
+        robust.start_high = fitness_real(c, "start_high");
+        robust.sensor_sd = fitness_real(c, "sensor_noise");
+        robust.flip_p = fitness_real(c, "whisker_flip");
+        robust.motor_sd = fitness_real(c, "motor_noise");
+        return plan;
+      }};
 }
 
 }  // namespace mightysim

@@ -4,7 +4,7 @@
 #include <cmath>
 
 #include "mightysim/error.hpp"
-#include "two_phase_task.hpp"
+#include "mightysim/fitness.hpp"
 
 namespace mightysim {
 
@@ -21,9 +21,9 @@ FitnessFunction weighted_function() {
                     fmt::format("fitness.{} = {}: must be >= 0", key, fitness_text(c, key)));
           },
           [](const ModelConfig& c) {
-            return std::make_unique<fitness_detail::TwoPhaseTask>(
-                c, fitness_detail::TwoPhaseOptions{true, true, fitness_real(c, "alpha"),
-                                                   fitness_real(c, "beta")});
+            return FitnessPlan{TwoPhaseTask(c, TwoPhaseOptions{true, true, fitness_real(c, "alpha"),
+                                                               fitness_real(c, "beta")}),
+                               {}};
           }};
 }
 
