@@ -70,14 +70,12 @@ inline void sincos_vector(const Lane& x, Lane& sin_out, Lane& cos_out) {
   }
 }
 
-// a * b + c, fused where the target has FMA (one rounding; std::fma is exactly specified, so
-// the result is the same on any machine that has it) and plain otherwise.
+// a * b + c with one rounding, on every build (docs/architecture.md, "The FMA rule"): std::fma
+// is exactly specified, so the result is the same on every CPU. With FMA hardware (the default
+// -march=native here) it is one vfmadd instruction; a build without it (x86-64-v2, the
+// `portable` preset) calls the C library's fma, slower but bit-identical.
 inline double mul_add(double a, double b, double c) {
-#ifdef __FMA__
   return std::fma(a, b, c);
-#else
-  return a * b + c;
-#endif
 }
 
 // The logistic function 1 / (1 + exp(-x)) of `count` values without libm: exp(t) = 2^n exp(r)
@@ -523,7 +521,7 @@ struct KernelState {
   }
 
   // The input sums of hidden units h .. h + kUnits - 1 of a block, each in input order, kept in
-  // registers while the inputs stream past.
+  // registers while the inputs stream past (7 units: the paper's 14 in two passes).
   template <MathMode kMath, int kUnits>
   void hidden_sums(const Lane* lane_in, const double* wi, double* act, int h) const {
     const int stride = hidden * kLanes;  // one input's weights of every hidden unit
@@ -558,6 +556,7 @@ struct KernelState {
     double* act = hidden_act[0].data();
     const int count = hidden * kLanes;
     int h = 0;
+    for (; h + 7 <= hidden; h += 7) hidden_sums<kMath, 7>(lane_in, wi, act, h);
     for (; h + 4 <= hidden; h += 4) hidden_sums<kMath, 4>(lane_in, wi, act, h);
     for (; h < hidden; ++h) hidden_sums<kMath, 1>(lane_in, wi, act, h);
     if constexpr (kMath == MathMode::vector)
