@@ -9,17 +9,21 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 
-option(MIGHTYSIM_NATIVE "Compile for the host CPU (-march=native): wider SIMD for the lockstep kernel" ON)
+# The instruction set: native (the host CPU's widest SIMD, the default) or a named level such as
+# x86-64-v2 (the `portable` preset). Results are bit-identical across levels: the kernel's only
+# fused multiply-adds are std::fma, and the compiler never contracts on its own (below).
+set(MIGHTYSIM_MARCH "native" CACHE STRING "-march= value (native, x86-64-v2, x86-64-v3, ...)")
 option(MIGHTYSIM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(MIGHTYSIM_BENCHMARKS "Build the Google Benchmark executable" ON)
 option(MIGHTYSIM_TESTS "Build the test suite" ON)
 option(MIGHTYSIM_FUZZERS "Build libFuzzer targets (needs clang)" OFF)
 
 # Deterministic floating point: never let the compiler fuse a*b+c into an FMA behind our back,
-# so results do not depend on optimisation level (the same reason Box2D sets it globally).
+# so results depend neither on the optimisation level nor on the CPU (docs/architecture.md,
+# "The FMA rule"; the same reason Box2D sets it globally).
 add_compile_options(-ffp-contract=off -Wall -Wextra -Wno-missing-field-initializers)
-if(MIGHTYSIM_NATIVE)
-  add_compile_options(-march=native)
+if(MIGHTYSIM_MARCH)
+  add_compile_options(-march=${MIGHTYSIM_MARCH})
 endif()
 if(MIGHTYSIM_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)

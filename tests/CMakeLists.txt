@@ -11,3 +11,5 @@ add_subdirectory(reports)
 add_subdirectory(reliability)
 # Golden result hashes of small studies: the engine's behaviour, pinned bit for bit.
 add_subdirectory(golden)
+# The portable (x86-64-v2) build's result files against this build's.
+add_subdirectory(portable)
