@@ -3,6 +3,8 @@
 #   1. the whole test suite on the Release build, with the `portable` build (-march=x86-64-v2,
 #      only the mightysim binary) made first: the test labelled `portable` compares its study
 #      files with the Release build's;
+#      the tests labelled `slurm` run there too (a private single-node Slurm started and
+#      stopped by scripts/slurm-local.sh, about a minute);
 #   2. the suite again under AddressSanitizer + UndefinedBehaviorSanitizer (the `asan` preset),
 #      not the tests labelled long, release-only, slurm, browser, package or portable;
 #   3. the bounded fuzz runs: each libFuzzer target for 30 s (label `fuzz`, the `fuzz` preset;

@@ -48,3 +48,5 @@ add_subdirectory(reliability)
 add_subdirectory(golden)
 # The portable (x86-64-v2) build's result files against this build's.
 add_subdirectory(portable)
+# mightysim slurm: the scripts, and (label `slurm`) a real single-node Slurm cluster.
+add_subdirectory(slurm)

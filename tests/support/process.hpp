@@ -59,6 +59,7 @@ inline fs::path scratch(const std::string& name) {
 }
 
 struct SpawnOptions {
+  std::string program;                    // empty: mightysim; else a program found on PATH
   fs::path cwd;                           // empty: the test's
   std::optional<rlim_t> file_size_limit;  // RLIMIT_FSIZE in bytes (ulimit -f)
   std::vector<std::string> env;           // NAME=VALUE added to the environment
@@ -69,12 +70,12 @@ struct Child {
   fs::path log;
 };
 
-// Starts `mightysim ARGS...` with stdout and stderr into `log`. SIGXFSZ and SIGPIPE get their
+// Starts `mightysim ARGS...` (or `PROGRAM ARGS...`) with stdout and stderr into `log`. SIGXFSZ and SIGPIPE get their
 // default action in the child, as under a plain shell, so the program has to deal with them.
 // The test's own SLURM_* and MIGHTYSIM_FAULT variables are not passed on.
 inline Child spawn(const std::vector<std::string>& args, const fs::path& log,
                    const SpawnOptions& options = {}) {
-  std::vector<std::string> full = {kBinary};
+  std::vector<std::string> full = {options.program.empty() ? kBinary : options.program};
   full.insert(full.end(), args.begin(), args.end());
   std::vector<char*> argv;
   for (auto& a : full) argv.push_back(a.data());
@@ -103,7 +104,10 @@ inline Child spawn(const std::vector<std::string>& args, const fs::path& log,
       const rlimit limit{*options.file_size_limit, *options.file_size_limit};
       if (::setrlimit(RLIMIT_FSIZE, &limit) != 0) ::_exit(126);
     }
-    ::execve(kBinary.c_str(), argv.data(), envp.data());
+    if (options.program.empty())
+      ::execve(kBinary.c_str(), argv.data(), envp.data());
+    else
+      ::execvpe(options.program.c_str(), argv.data(), envp.data());
     ::_exit(127);
   }
   return {pid, log};

@@ -24,15 +24,15 @@ void walk(const fs::path& dir, Visit visit) {
     visit(*it);
 }
 
-// Every file of a results folder but provenance.jsonl and report/ (whose provenance lines
-// differ by design), by relative path.
+// Every file of a results folder but provenance.jsonl, report/ (whose provenance lines differ
+// by design) and slurm/ (the job scripts of `mightysim slurm`), by relative path.
 inline std::map<std::string, std::string> tree(const fs::path& dir) {
   std::map<std::string, std::string> files;
   walk(dir, [&](const fs::directory_entry& e) {
     std::error_code ec;
     const std::string name = fs::relative(e.path(), dir, ec).string();
     if (e.is_regular_file(ec) && e.path().filename() != "provenance.jsonl" &&
-        name.rfind("report/", 0) != 0)
+        name.rfind("report/", 0) != 0 && name.rfind("slurm/", 0) != 0)
       files[name] = slurp(e.path());
   });
   return files;

@@ -94,6 +94,11 @@ std::optional<ShardSpec> shard_from_environment(
 // different study, another program version, or other files but no manifest.
 void prepare_results_folder(const std::filesystem::path& dir, const Manifest& manifest);
 
+// The check prepare_results_folder makes before it writes anything: InputError naming DIR when
+// it holds another study or program version, or files (other than locks/ and slurm/) but no
+// manifest. Writes nothing.
+void check_folder_study(const std::filesystem::path& dir, const Manifest& manifest);
+
 // Rebuilds DIR/study.csv and DIR/paper/ from the complete trials (in manifest order), under the
 // folder lock; returns the number of complete trials.
 int rebuild_study_files(const std::filesystem::path& dir, const Manifest& manifest);
@@ -113,12 +118,17 @@ struct Provenance {
   std::string start, end;
   int threads = 0;
   std::string shard = "1/1";
+  std::string slurm_job;  // "JOBID_TASK" in a job array, "JOBID" in another job, "" outside Slurm
   std::string program_version;
   std::string status;  // complete, incomplete, interrupted
-  std::vector<std::pair<std::string, double>> trial_wall_seconds;  // "cond/runk" -> seconds
-  std::vector<std::string> inputs;                                 // merge only
+  // The trials this invocation completed (wrote their summary.json): "cond/runk" -> seconds.
+  std::vector<std::pair<std::string, double>> trial_wall_seconds;
+  std::vector<std::string> inputs;  // merge only
 };
 std::string provenance_json_line(const Provenance& provenance);
+// Provenance::slurm_job from SLURM_ARRAY_JOB_ID / SLURM_ARRAY_TASK_ID, or SLURM_JOB_ID.
+std::string slurm_job_from_environment(const std::function<const char*(const char*)>& getenv_fn =
+                                           [](const char* name) { return std::getenv(name); });
 // Appends one line (O_APPEND, one write) under the folder lock.
 void append_provenance(const std::filesystem::path& dir, const std::string& line);
 std::string utc_now_iso8601();
