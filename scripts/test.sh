@@ -1,7 +1,10 @@
 #!/usr/bin/env bash
 # README command 2: install what is missing, build, and run everything CI checks:
-#   1. the whole test suite on the Release build, with the tests labelled `slurm` (a private
-#      single-node Slurm started and stopped by scripts/slurm-local.sh, about a minute);
+#   1. the whole test suite on the Release build, with the `portable` build (-march=x86-64-v2,
+#      only the mightysim binary) made first: the test labelled `portable` compares its study
+#      files with the Release build's;
+#      the tests labelled `slurm` run there too (a private single-node Slurm started and
+#      stopped by scripts/slurm-local.sh, about a minute);
 #   2. the suite again under AddressSanitizer + UndefinedBehaviorSanitizer (the `asan` preset),
 #      not the tests labelled long, release-only, slurm, browser, package or portable;
 #   3. the bounded fuzz runs: each libFuzzer target for 30 s (label `fuzz`, the `fuzz` preset;
@@ -51,6 +54,9 @@ run_pass() {
 release_pass() {
   cmake --preset release
   cmake --build --preset release -j "$jobs"
+  # The test labelled `portable` compares this build's study files with the portable build's.
+  cmake --preset portable
+  cmake --build --preset portable -j "$jobs"
   ctest --preset release -j "$jobs" --timeout 600 --output-junit "$root/build/release/junit.xml"
   check_no_skips build/release/junit.xml
 }

@@ -44,5 +44,9 @@ add_subdirectory(study)
 add_subdirectory(reports)
 # Reliability: bad-input corpus, faults (fault injection, kill -9, failing writes, locks), scale.
 add_subdirectory(reliability)
+# Golden result hashes of small studies: the engine's behaviour, pinned bit for bit.
+add_subdirectory(golden)
+# The portable (x86-64-v2) build's result files against this build's.
+add_subdirectory(portable)
 # mightysim slurm: the scripts, and (label `slurm`) a real single-node Slurm cluster.
 add_subdirectory(slurm)
