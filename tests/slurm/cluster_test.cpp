@@ -26,11 +26,11 @@ using Clock = std::chrono::steady_clock;
 
 const fs::path kCluster = MIGHTYSIM_SLURM_DIR;
 constexpr auto kWait = std::chrono::seconds(120);
-// Generations of the test study (configs/quick.ini otherwise): 0.16 s a trial on one core here.
+// Generations of the test study (configs/quick.ini otherwise): 0.09 s a trial on one core here.
 constexpr int kGenerations = 200;
-// For the cancellation: 0.8 s a trial, so that when 2 trials are complete the other 7 need
-// several seconds more and a scancel surely lands while trials are still running.
-constexpr int kSlowGenerations = 1000;
+// For the cancellation: 0.66 to 0.92 s a trial (ff to td2), so that when 2 trials are complete
+// the other 7 need several seconds more and a scancel surely lands while trials still run.
+constexpr int kSlowGenerations = 2000;
 
 // Every child sees the test cluster's slurm.conf: sbatch, scontrol, mightysim slurm --submit.
 Result on_cluster(std::vector<std::string> argv) {
