@@ -39,8 +39,13 @@ int run_report(const Args& args) {
       vm.count("out") ? std::filesystem::path(vm["out"].as<std::string>()) : dir / "report";
   reports::ReportOptions options;
   options.alpha = vm["alpha"].as<double>();
-  const reports::ReportOutcome outcome = vm.count("out") ? reports::write_report(dir, out, options)
-                                                         : write_folder_report(dir, options);
+  // The folder's own report/ is shared with a study finishing in another process.
+  std::error_code ec_out, ec_own;
+  const auto out_path = std::filesystem::weakly_canonical(out, ec_out);
+  const auto own_path = std::filesystem::weakly_canonical(dir / "report", ec_own);
+  const bool own_report = !ec_out && !ec_own && out_path == own_path;
+  const reports::ReportOutcome outcome =
+      own_report ? write_folder_report(dir, options) : reports::write_report(dir, out, options);
   fmt::print("wrote {} files to {} ({} of {} trials complete{})\n", outcome.files.size(),
              out.string(), outcome.trials_complete, outcome.trials_expected,
              outcome.trials_complete < outcome.trials_expected

@@ -2,8 +2,11 @@
 # README command 2: install what is missing, build, and run everything CI checks:
 #   1. the whole test suite on the Release build;
 #   2. the suite again under AddressSanitizer + UndefinedBehaviorSanitizer (the `asan` preset),
-#      not the tests labelled long, release-only, slurm, browser, package or portable;
-#   3. the bounded fuzz runs: each libFuzzer target for 30 s (label `fuzz`, the `fuzz` preset;
+#      the `long` study tests included with smaller budgets; not the tests labelled scale,
+#      release-only, slurm, browser, package or portable;
+#   3. the tests labelled `concurrency` (study runner, locks, shards, resume, fault injection)
+#      under ThreadSanitizer (the `tsan` preset builds only the binary and their programs);
+#   4. the bounded fuzz runs: each libFuzzer target for 30 s (label `fuzz`, the `fuzz` preset;
 #      MIGHTYSIM_FUZZ_SECONDS changes the time).
 # A test that is skipped fails the run, unless tests/allowed-skips.txt names it with a reason.
 # Each pass prints its time.
@@ -61,6 +64,18 @@ asan_pass() {
   check_no_skips build/asan/junit.xml
 }
 
+tsan_pass() {
+  cmake --preset tsan
+  cmake --build --preset tsan -j "$jobs"
+  # ThreadSanitizer's memory layout needs a fixed address space on kernels with many bits of
+  # mmap randomisation; setarch -R turns randomisation off for the tests and their children.
+  local fixed=()
+  if setarch "$(uname -m)" -R true 2>/dev/null; then fixed=(setarch "$(uname -m)" -R); fi
+  "${fixed[@]}" ctest --preset tsan -j "$jobs" --timeout 1800 \
+    --output-junit "$root/build/tsan/junit.xml"
+  check_no_skips build/tsan/junit.xml
+}
+
 fuzz_pass() {
   # clang, ASan + UBSan; the seed corpora are fuzz/corpus/<target>/, new inputs go to
   # build/fuzz/fuzz/fuzz-work/<target>/ (docs/reliability.md).
@@ -73,6 +88,7 @@ fuzz_pass() {
 
 started=$(date +%s)
 run_pass "Release build and test suite" release_pass
-run_pass "ASan + UBSan build and test suite (label 'long' skipped)" asan_pass
+run_pass "ASan + UBSan build and test suite (long study tests with small budgets)" asan_pass
+run_pass "ThreadSanitizer build and the tests labelled concurrency" tsan_pass
 run_pass "libFuzzer targets, each run for ${MIGHTYSIM_FUZZ_SECONDS:-30} s (label 'fuzz')" fuzz_pass
 echo "== all passes: $(($(date +%s) - started)) s"
