@@ -1,7 +1,7 @@
 #include <fmt/core.h>
 
 #include "commands.hpp"
-#include "mightysim/error.hpp"
+#include "mightysim/core/error.hpp"
 #include "mightysim/fitness.hpp"
 
 namespace mightysim::cli {

@@ -48,3 +48,5 @@ add_subdirectory(reliability)
 add_subdirectory(golden)
 # The portable (x86-64-v2) build's result files against this build's.
 add_subdirectory(portable)
+# The module dependency rule (docs/architecture.md), checked on the sources.
+add_subdirectory(architecture)

@@ -3,7 +3,7 @@
 // the function's parameters, their checks and the protocol it hands the kernel.
 #include <fmt/core.h>
 
-#include "mightysim/error.hpp"
+#include "mightysim/core/error.hpp"
 #include "mightysim/fitness.hpp"
 
 namespace mightysim {
