@@ -2,7 +2,7 @@
 
 #include "commands.hpp"
 #include "mightysim/core/error.hpp"
-#include "mightysim/fitness.hpp"
+#include "mightysim/fitness/fitness.hpp"
 
 namespace mightysim::cli {
 

@@ -4,10 +4,10 @@
 
 #include <numbers>
 
+#include "mightysim/config/parameters.hpp"
 #include "mightysim/core/error.hpp"
 #include "mightysim/core/rng.hpp"
-#include "mightysim/fitness.hpp"
-#include "mightysim/parameters.hpp"
+#include "mightysim/fitness/fitness.hpp"
 #include "mightysim/training.hpp"
 #include "test_support.hpp"
 
@@ -136,7 +136,7 @@ TEST(Battery, RecoveredCellsCountAfreshAfterARechargeToFull) {
   set(c, "fitness.recover_cells", "true");
   set(c, "fitness.drain_per_step", "0.1");
   set(c, "fitness.recharge_per_step", "0.3");
-  BatteryTask task(c);
+  BatteryTask task(c.fitness);
   task.resize(1);
   task.start(0);
   CountingCells cells;
@@ -153,7 +153,7 @@ TEST(Battery, RecoveredCellsCountAfreshAfterARechargeToFull) {
   EXPECT_EQ(task.result(0).cells, 10);
   // Without the option, no recovery.
   set(c, "fitness.recover_cells", "false");
-  BatteryTask plain(c);
+  BatteryTask plain(c.fitness);
   plain.resize(1);
   plain.start(0);
   CountingCells other;
