@@ -207,8 +207,7 @@ void check_folder(const fs::path& dir, const Manifest& manifest, bool strict) {
        it.increment(ec)) {
     const std::string name = it->path().filename().string();
     // slurm/ (the scripts and logs of `mightysim slurm`) is written before any task runs.
-    if (name == "locks" || name == "slurm" ||
-        (!strict && name.rfind("manifest.json.tmp.", 0) == 0))
+    if (name == "locks" || name == "slurm" || (!strict && name.rfind("manifest.json.tmp.", 0) == 0))
       continue;
     if (fs::exists(manifest_path, ec)) return check_same_study(dir, read_manifest(dir), manifest);
     throw InputError(

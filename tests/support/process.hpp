@@ -70,9 +70,9 @@ struct Child {
   fs::path log;
 };
 
-// Starts `mightysim ARGS...` (or `PROGRAM ARGS...`) with stdout and stderr into `log`. SIGXFSZ and SIGPIPE get their
-// default action in the child, as under a plain shell, so the program has to deal with them.
-// The test's own SLURM_* and MIGHTYSIM_FAULT variables are not passed on.
+// Starts `mightysim ARGS...` (or `PROGRAM ARGS...`) with stdout and stderr into `log`. SIGXFSZ and
+// SIGPIPE get their default action in the child, as under a plain shell, so the program has to deal
+// with them. The test's own SLURM_* and MIGHTYSIM_FAULT variables are not passed on.
 inline Child spawn(const std::vector<std::string>& args, const fs::path& log,
                    const SpawnOptions& options = {}) {
   std::vector<std::string> full = {options.program.empty() ? kBinary : options.program};
