@@ -898,7 +898,8 @@ struct KernelState {
                     subset.begin() + static_cast<std::ptrdiff_t>(j * dim));
         EpisodeSetup& setup = setups[j];
         setup = EpisodeSetup{config.world.start, nullptr};
-        if (persistent) setup.buffer = &buffers[static_cast<std::size_t>(row) * slots];
+        // data() + offset, not &buffers[i]: feed-forward rows have no slots and buffers is empty.
+        if (persistent) setup.buffer = buffers.data() + static_cast<std::size_t>(row) * slots;
         if (carried && carry_valid[j]) {
           setup.start.heading = carry_heading[j];
           setup.carried_inputs = &carry_inputs[static_cast<std::size_t>(j) * kFirstDelaySlot];
@@ -911,7 +912,7 @@ struct KernelState {
         const double* end = &end_inputs[static_cast<std::size_t>(j) * inputs];
         if (persistent)
           std::copy_n(end + kFirstDelaySlot, slots,
-                      &buffers[static_cast<std::size_t>(rows[j]) * slots]);
+                      buffers.data() + static_cast<std::size_t>(rows[j]) * slots);
         if (carried) {
           std::copy_n(end, kFirstDelaySlot,
                       &carry_inputs[static_cast<std::size_t>(j) * kFirstDelaySlot]);
