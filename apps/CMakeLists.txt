@@ -4,6 +4,7 @@ add_executable(mightysim
   cmd_train.cpp
   cmd_evaluate.cpp
   cmd_fitness.cpp
+  cmd_export.cpp
   cmd_report.cpp
   cmd_stats.cpp
   stats_output.cpp

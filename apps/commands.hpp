@@ -16,5 +16,6 @@ int run_merge(const Args& args);
 int run_report(const Args& args);
 int run_fitness(const Args& args);
 int run_slurm(const Args& args);
+int run_export(const Args& args);
 
 }  // namespace mightysim::cli

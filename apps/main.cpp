@@ -28,6 +28,8 @@ constexpr Command kCommands[] = {
     {"report", mightysim::cli::run_report, "write the Markdown/CSV/SVG report of a results folder"},
     {"slurm", mightysim::cli::run_slurm,
      "write (and submit) the Slurm job array of a study and its report job"},
+    {"export", mightysim::cli::run_export,
+     "export a results folder for other tools (IOHanalyzer: --format iohprofiler)"},
     {"fitness", mightysim::cli::run_fitness, "list the fitness functions and their parameters"},
     {"stats", mightysim::cli::run_stats, "statistics on data files (describe, compare, ...)"},
 };

@@ -1,9 +1,10 @@
 # Reports (Markdown, CSV, SVG); depends on stats/ and on the results-folder reader of lib/
 # (mightysim::results), nothing else of lib/ but the fault injection points: the reports must not depend on the simulator.
 add_library(mightysim_reports
+  src/iohprofiler.cpp
   src/plot.cpp
   src/report.cpp
 )
 add_library(mightysim::reports ALIAS mightysim_reports)
 target_include_directories(mightysim_reports PUBLIC include)
-target_link_libraries(mightysim_reports PUBLIC mightysim::results mightysim::stats PRIVATE mightysim::fault fmt::fmt)
+target_link_libraries(mightysim_reports PUBLIC mightysim::results mightysim::stats PRIVATE mightysim::fault fmt::fmt nlohmann_json::nlohmann_json)

@@ -50,3 +50,5 @@ add_subdirectory(golden)
 add_subdirectory(portable)
 # mightysim slurm: the scripts, and (label `slurm`) a real single-node Slurm cluster.
 add_subdirectory(slurm)
+# mightysim export --format iohprofiler, checked by an independent reader.
+add_subdirectory(export)

@@ -225,6 +225,13 @@ const std::string* Manifest::base_value(const std::string& key) const {
   return it == base_config.end() ? nullptr : &it->second;
 }
 
+std::vector<double> read_gbest_curve(const fs::path& generations_csv, int generations) {
+  auto curve = read_gbest_column(generations_csv, generations);
+  if (auto* err = std::get_if<std::string>(&curve))
+    throw InputError(fmt::format("{}: {}", generations_csv.string(), *err));
+  return std::move(std::get<std::vector<double>>(curve));
+}
+
 fs::path trial_dir(const fs::path& dir, const std::string& condition, int run) {
   return dir / "trials" / condition / fmt::format("run{}", run);
 }

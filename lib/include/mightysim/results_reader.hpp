@@ -146,6 +146,11 @@ World parse_world(const std::map<std::string, std::string>& config);
 // Reads the whole folder. A bad manifest throws InputError; bad trial files become warnings.
 ResultsFolder read_results(const std::filesystem::path& dir);
 
+// The gbest_fitness column of a trial's generations.csv, generations 0..G (the whole curve, which
+// read_results keeps only as per-generation statistics). Throws InputError naming the file when
+// it is missing, malformed or not G + 1 rows long.
+std::vector<double> read_gbest_curve(const std::filesystem::path& generations_csv, int generations);
+
 // The trial folder DIR/trials/<condition>/run<k>.
 std::filesystem::path trial_dir(const std::filesystem::path& dir, const std::string& condition,
                                 int run);
