@@ -19,6 +19,8 @@
 #include "mightysim/stats/data_reader.hpp"
 #include "mightysim/stats/error.hpp"
 #include "mightysim/stats/paper.hpp"
+#include "mightysim/stats/power.hpp"
+#include "mightysim/stats/random.hpp"
 #include "mightysim/stats/series.hpp"
 #include "stats_output.hpp"
 
@@ -40,7 +42,9 @@ constexpr const char* kUsage =
     "  series FILE        lag-1 autocorrelation and effective sample size of a series\n"
     "  compare A B        F-test, pooled and Welch t-tests (ToolPak layout), Mann-Whitney U,\n"
     "                     effect sizes, optional bootstrap\n"
-    "  verify-paper       recompute the paper's Tables 2-4 from their summary statistics\n\n"
+    "  verify-paper       recompute the paper's Tables 2-4 from their summary statistics\n"
+    "  power              runs per group needed for an effect, or the smallest effect detectable\n"
+    "                     with given runs (Welch t or Mann-Whitney)\n\n"
     "Data files hold one number per line ('#' comments and blank lines ignored, LF or CRLF);\n"
     "a CSV with a header is read with --column NAME. 'mightysim stats SUBCOMMAND --help' lists\n"
     "a subcommand's options; docs/stats.md documents every test and the JSON schema.\n";
@@ -51,7 +55,10 @@ const std::set<std::string> kValueOptions = {"--alpha",         "--hypothesized-
                                              "--summary-a",     "--summary-b",
                                              "--seed",          "--bootstrap",
                                              "--column",        "--format",
-                                             "--variance-test", "--level"};
+                                             "--variance-test", "--level",
+                                             "--power",         "--effect",
+                                             "--runs",          "--pairs",
+                                             "--simulate",      "--test"};
 
 Args join_negative_values(const Args& args) {
   Args outv;
@@ -349,6 +356,114 @@ int run_verify_paper(const Args& args) {
   return v.ok ? 0 : 1;
 }
 
+// Runs a library range check of one option's value; its message then names the option.
+template <class Check>
+void check_option(const std::string& option, const std::string& text, Check check) {
+  try {
+    check();
+  } catch (const InputError& e) {
+    throw InputError(fmt::format("{} {}: {}", option, text, e.what()));
+  }
+}
+
+int run_power(const Args& args) {
+  auto desc = common_options(false);
+  desc.add_options()("test", po::value<std::string>(), "welch or mann-whitney (required)")(
+      "alpha", po::value<std::string>()->default_value("0.05"),
+      "family-wise significance level, 0 < alpha < 1, two-sided")(
+      "power", po::value<std::string>()->default_value("0.8"), "power, 0 < power < 1")(
+      "effect", po::value<std::string>(),
+      "the effect to detect: Cohen's d > 0 (welch) or A12 != 0.5 (mann-whitney); prints the "
+      "runs per group")("runs", po::value<std::string>(),
+                        "runs per group (>= 2); prints the smallest detectable effect")(
+      "pairs", po::value<std::string>()->default_value("1"),
+      "number of pairwise comparisons K: each is planned at alpha / K (Bonferroni, Holm's first "
+      "step)")("simulate", po::value<std::string>(),
+               "mann-whitney: also estimate the test's power by a Monte Carlo of R replicates at "
+               "the runs and A12 found (needs --seed)")(
+      "seed", po::value<std::string>(), "Monte Carlo seed (unsigned 64-bit integer)");
+  const auto p = parse(args, desc);
+  if (p.help) {
+    print_help(
+        "usage: mightysim stats power --test welch|mann-whitney (--effect E | --runs N) "
+        "[OPTIONS]\n\n"
+        "Power of a two-sided comparison of two groups of equal size (runs per group). With\n"
+        "--effect: the exact n per group at which the test reaches --power, and the runs to use\n"
+        "(its ceiling). With --runs: the smallest effect detected with --power. welch: the\n"
+        "noncentral t (as R's power.t.test); mann-whitney: Noether's formula, with an optional\n"
+        "Monte Carlo of the exact test on normal samples shifted by d = sqrt(2) Phi^-1(A12).",
+        desc);
+    return 0;
+  }
+  if (!p.files.empty())
+    throw InputError("power: unexpected argument '" + p.files[0] + "': it takes no files");
+  const auto f = format_of(p);
+  if (!p.vm.count("test")) throw InputError("power: --test welch|mann-whitney is required");
+  const std::string test_name = p.vm["test"].as<std::string>();
+  stats::PowerTest test;
+  if (test_name == "welch") {
+    test = stats::PowerTest::Welch;
+  } else if (test_name == "mann-whitney") {
+    test = stats::PowerTest::MannWhitney;
+  } else {
+    throw InputError("--test: expected welch or mann-whitney, got '" + test_name + "'");
+  }
+
+  stats::PowerOptions o;
+  const auto text = [&](const char* option) { return p.vm[option].as<std::string>(); };
+  o.alpha = parse_double(text("alpha"), "--alpha");
+  check_option("--alpha", text("alpha"), [&] { stats::check_alpha(o.alpha); });
+  o.power = parse_double(text("power"), "--power");
+  check_option("--power", text("power"), [&] { stats::check_power(o.power); });
+  o.pairs = parse_uint(text("pairs"), "--pairs");
+  check_option("--pairs", text("pairs"), [&] { stats::check_pairs(o.pairs); });
+  check_option("--power", text("power"), [&] { stats::validate(o); });
+
+  const bool has_effect = p.vm.count("effect") > 0;
+  const bool has_runs = p.vm.count("runs") > 0;
+  if (has_effect == has_runs)
+    throw InputError(has_effect ? "power: --effect and --runs both given; give one"
+                                : "power: give --effect E (to get the runs) or --runs N (to get "
+                                  "the smallest detectable effect)");
+  stats::PowerAnalysis a;
+  if (has_effect) {
+    const double effect = parse_double(text("effect"), "--effect");
+    check_option("--effect", text("effect"), [&] {
+      test == stats::PowerTest::Welch ? stats::check_cohen_d(effect) : stats::check_a12(effect);
+    });
+    a = stats::runs_for_effect(test, effect, o);
+  } else {
+    const auto runs = parse_uint(text("runs"), "--runs");
+    check_option("--runs", text("runs"),
+                 [&] { stats::check_runs(static_cast<double>(runs)); });
+    a = stats::effect_for_runs(test, runs, o);
+  }
+
+  std::optional<out::PowerSimulationRun> sim;
+  if (p.vm.count("simulate")) {
+    if (test != stats::PowerTest::MannWhitney)
+      throw InputError("--simulate: the Monte Carlo check is of the Mann-Whitney test; use it "
+                       "with --test mann-whitney");
+    if (!p.vm.count("seed")) throw InputError("--simulate needs an explicit --seed");
+    const auto replicates = parse_uint(text("simulate"), "--simulate");
+    if (replicates < 1 || replicates > 10'000'000)
+      throw InputError("--simulate " + text("simulate") + ": R must lie in [1, 1e7]");
+    if (!(a.effect < 1.0))
+      throw InputError("--simulate: no A12 in (0, 1) is detectable with these runs");
+    const auto seed = parse_uint(text("seed"), "--seed");
+    stats::Xoshiro256StarStar rng(seed);
+    sim = out::PowerSimulationRun{
+        stats::simulate_mann_whitney_power(a.runs, a.effect, a.alpha_per_comparison, replicates,
+                                           rng),
+        seed};
+  } else if (p.vm.count("seed")) {
+    throw InputError("--seed is only used with --simulate R");
+  }
+  const auto j = out::power_json(a, sim);
+  emit(f, j, out::power_markdown(a, sim), out::flatten_csv(j));
+  return 0;
+}
+
 }  // namespace
 
 int run_stats(const Args& args) {
@@ -367,6 +482,7 @@ int run_stats(const Args& args) {
   if (sub == "series") return run_series(rest);
   if (sub == "compare") return run_compare(rest);
   if (sub == "verify-paper") return run_verify_paper(rest);
+  if (sub == "power") return run_power(rest);
   throw InputError("unknown subcommand '" + sub + "'; see 'mightysim stats --help'");
 }
 

@@ -549,6 +549,82 @@ std::string series_markdown(const std::string& label, const stats::SeriesResult&
   return out + notes_markdown(r.notes);
 }
 
+// ------------------------------------------------------------------------ power
+
+Json power_json(const stats::PowerAnalysis& a, const std::optional<PowerSimulationRun>& sim) {
+  const bool welch = a.test == stats::PowerTest::Welch;
+  Json j;
+  j["test"] = stats::to_string(a.test);
+  j["alpha"] = a.options.alpha;
+  j["pairs"] = a.options.pairs;
+  j["alpha_per_comparison"] = a.alpha_per_comparison;
+  j["power"] = a.options.power;
+  j["solved_for"] = a.solve_for_runs ? "runs" : "effect";
+  j["effect_measure"] = welch ? "cohen_d" : "a12";
+  j["effect"] = a.effect;
+  j["effect_low"] = !welch && !a.solve_for_runs ? Json(a.effect_low) : Json(nullptr);
+  j["exact_runs"] = a.exact_runs;
+  j["runs"] = a.runs;
+  if (sim) {
+    const auto& r = sim->result;
+    j["simulation"] = {{"seed", sim->seed},
+                       {"replicates", r.replicates},
+                       {"runs", r.runs},
+                       {"a12", r.a12},
+                       {"shift_d", r.shift_d},
+                       {"alpha", r.alpha},
+                       {"rejections", r.rejections},
+                       {"power", r.power},
+                       {"standard_error", r.standard_error}};
+  } else {
+    j["simulation"] = nullptr;
+  }
+  j["notes"] = notes_json(a.notes);
+  return j;
+}
+
+std::string power_markdown(const stats::PowerAnalysis& a,
+                           const std::optional<PowerSimulationRun>& sim) {
+  const bool welch = a.test == stats::PowerTest::Welch;
+  const std::string measure = welch ? "Cohen's d" : "A12";
+  std::string out = fmt::format("## Power analysis: {}
+
+", welch ? "Welch t-test" : "Mann-Whitney U");
+  out += header({"", "value"});
+  out += row({"test", welch ? "two-sided two-sample t, noncentral t (equal runs and variances)"
+                            : "two-sided Mann-Whitney U, Noether's formula"});
+  out += row({"alpha", md(a.options.alpha)});
+  out += row({"pairs", std::to_string(a.options.pairs)});
+  out += row({"alpha per comparison (alpha / pairs)", md(a.alpha_per_comparison)});
+  out += row({"power", md(a.options.power)});
+  if (a.solve_for_runs) {
+    out += row({measure, md(a.effect)});
+    out += row({"runs per group (exact n)", fmt::format("{:.2f}", a.exact_runs)});
+    out += row({"runs per group to use", std::to_string(a.runs)});
+  } else {
+    out += row({"runs per group", std::to_string(a.runs)});
+    out += row({"smallest detectable " + measure,
+                welch ? fmt::format("{:.4f}", a.effect)
+                      : fmt::format(">= {:.4f} or <= {:.4f}", a.effect, a.effect_low)});
+  }
+  if (sim) {
+    const auto& r = sim->result;
+    out += "
+### Monte Carlo check of the Mann-Whitney test
+
+" + header({"", "value"});
+    out += row({"replicates", std::to_string(r.replicates)});
+    out += row({"seed", std::to_string(sim->seed)});
+    out += row({"runs per group", std::to_string(r.runs)});
+    out += row({"A12", md(r.a12)});
+    out += row({"normal shift d = sqrt(2) Phi^-1(A12)", md(r.shift_d)});
+    out += row({"rejections (p <= alpha per comparison)", std::to_string(r.rejections)});
+    out += row({"simulated power", fmt::format("{} (standard error {:.4f})", md(r.power),
+                                               r.standard_error)});
+  }
+  return out + notes_markdown(a.notes);
+}
+
 // ------------------------------------------------------------------------ verify-paper
 
 Json paper_json(const stats::PaperVerification& v) {

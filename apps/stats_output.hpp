@@ -10,6 +10,7 @@
 #include "mightysim/stats/bootstrap.hpp"
 #include "mightysim/stats/compare.hpp"
 #include "mightysim/stats/paper.hpp"
+#include "mightysim/stats/power.hpp"
 #include "mightysim/stats/series.hpp"
 
 namespace mightysim::cli::stats_output {
@@ -44,6 +45,15 @@ std::string series_markdown(const std::string& label, const stats::SeriesResult&
 Json paper_json(const stats::PaperVerification& v);
 std::string paper_markdown(const stats::PaperVerification& v);
 std::string paper_csv(const stats::PaperVerification& v);
+
+// `stats power`: the analysis, and the Monte Carlo check with its seed when one was run.
+struct PowerSimulationRun {
+  stats::PowerSimulation result;
+  std::uint64_t seed = 0;
+};
+Json power_json(const stats::PowerAnalysis& a, const std::optional<PowerSimulationRun>& sim);
+std::string power_markdown(const stats::PowerAnalysis& a,
+                           const std::optional<PowerSimulationRun>& sim);
 
 // "key,value" lines, keys the JSON paths joined with '.' (array elements by index); null
 // values are empty fields.

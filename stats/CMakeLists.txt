@@ -8,6 +8,7 @@ add_library(mightysim_stats
   src/effect_size.cpp
   src/multiple_testing.cpp
   src/paper.cpp
+  src/power.cpp
   src/random.cpp
   src/rank_tests.cpp
   src/series.cpp

@@ -21,6 +21,7 @@
 #include "mightysim/stats/compare.hpp"
 #include "mightysim/stats/descriptive.hpp"
 #include "mightysim/stats/error.hpp"
+#include "mightysim/stats/power.hpp"
 #include "mightysim/stats/series.hpp"
 #include "mightysim/stats/two_sample.hpp"
 
@@ -75,6 +76,31 @@ std::string fix3(double v) {
 }
 std::string fix3(const std::optional<double>& v) {
   return v ? fix3(*v) : "—";
+}
+
+// What the run-level comparison could detect at 80 % power: "no significant difference" means
+// little without it. Planned with the smallest group and alpha / pairs (docs/report.md).
+std::string detectable_effects_text(const std::vector<std::vector<double>>& groups,
+                                    std::size_t pairs, double alpha) {
+  std::size_t runs = groups.front().size();
+  for (const auto& g : groups) runs = std::min(runs, g.size());
+  st::PowerOptions o;
+  o.alpha = alpha;
+  o.power = 0.8;
+  o.pairs = pairs;
+  if (!(o.power > st::per_comparison_alpha(o))) return "";
+  const auto d = st::effect_for_runs(st::PowerTest::Welch, runs, o);
+  const auto a = st::effect_for_runs(st::PowerTest::MannWhitney, runs, o);
+  const std::string a12 =
+      a.effect < 1.0 ? fmt::format("A12 >= {:.3f} or A12 <= {:.3f}", a.effect, a.effect_low)
+                     : std::string("no A12 at all");
+  return fmt::format(
+      "**Power.** With {} runs per condition and {} pair(s), each pair tested at alpha / {} = {} "
+      "(Bonferroni, the first step of Holm), the comparison detects at 80 % power (two-sided) "
+      "only Cohen's |d| >= {:.3f} (Welch t-test, normal data with equal variances) and {} "
+      "(Mann-Whitney U, Noether's formula). Smaller differences can go undetected; `mightysim "
+      "stats power` gives the runs a smaller effect needs.\n\n",
+      runs, pairs, pairs, num(st::per_comparison_alpha(o), 4), d.effect, a12);
 }
 
 // A fitness value: integral values as integers (the paper's Table 1), others with 3 decimals.
@@ -905,6 +931,7 @@ ReportOutcome write_report(const fs::path& results_dir, const fs::path& out_dir,
             *kw.p < alpha ? "finds a significant difference" : "finds no significant difference",
             num(kw.p, 3));
       md += v + "\n\n";
+      md += detectable_effects_text(groups, g.pairs.size(), alpha);
       if (!g.notes.empty()) {
         md += "Notes from the statistics:\n\n";
         for (const auto& n : g.notes) md += fmt::format("- {}\n", n);

@@ -1,5 +1,6 @@
 #include "mightysim/stats/random.hpp"
 
+#include "distributions.hpp"
 #include "mightysim/stats/error.hpp"
 
 namespace mightysim::stats {
@@ -46,6 +47,14 @@ std::uint64_t Xoshiro256StarStar::uniform_index(std::uint64_t n) {
     }
   }
   return static_cast<std::uint64_t>(m >> 64);
+}
+
+double Xoshiro256StarStar::uniform_open01() {
+  return (static_cast<double>(next() >> 11) + 0.5) * 0x1.0p-53;
+}
+
+double standard_normal(Xoshiro256StarStar& rng) {
+  return detail::norm_ppf(rng.uniform_open01());
 }
 
 }  // namespace mightysim::stats

@@ -51,6 +51,19 @@ std::vector<double> u_counts(std::size_t m, std::size_t n) {
   return prev[n];
 }
 
+// u_counts of the last sizes asked for in this thread: a simulation tests many samples of one
+// size, and the table costs O(m^2 n^2) to build.
+const std::vector<double>& u_counts_cached(std::size_t m, std::size_t n) {
+  thread_local std::size_t cached_m = 0, cached_n = 0;
+  thread_local std::vector<double> cached;
+  if (cached.empty() || cached_m != m || cached_n != n) {
+    cached = u_counts(m, n);
+    cached_m = m;
+    cached_n = n;
+  }
+  return cached;
+}
+
 }  // namespace
 
 const char* to_string(MannWhitneyMethod m) {
@@ -76,7 +89,7 @@ std::vector<double> midranks(std::span<const double> x) {
 
 double mann_whitney_cdf(double q, std::size_t m, std::size_t n) {
   if (m == 0 || n == 0) throw InputError("Mann-Whitney: empty sample");
-  const auto counts = u_counts(m, n);
+  const auto& counts = u_counts_cached(m, n);
   const double total = std::accumulate(counts.begin(), counts.end(), 0.0);
   if (q < 0.0) return 0.0;
   const auto last = static_cast<std::size_t>(std::floor(q));
@@ -102,7 +115,7 @@ MannWhitneyResult mann_whitney_u(std::span<const double> a, std::span<const doub
   const double mu = na * nb / 2.0;
   if (!r.ties && a.size() < 50 && b.size() < 50) {
     r.method = MannWhitneyMethod::Exact;
-    const auto counts = u_counts(a.size(), b.size());
+    const auto& counts = u_counts_cached(a.size(), b.size());
     const double total = std::accumulate(counts.begin(), counts.end(), 0.0);
     const auto u = static_cast<std::size_t>(std::llround(r.u));
     double tail = 0.0;

@@ -7,6 +7,7 @@ add_executable(stats_unit_tests
   data_reader_test.cpp
   descriptive_test.cpp
   paper_test.cpp
+  power_test.cpp
   rank_tests_test.cpp
   two_sample_test.cpp
 )

@@ -62,6 +62,13 @@ Json run_json(const std::vector<std::string>& args, int expected_status = 0) {
   }
 }
 
+// Full precision, for feeding a printed value back to the command.
+std::string fmt_double(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.17g", v);
+  return buf;
+}
+
 void expect_keys(const Json& j, const std::vector<std::string>& keys, const std::string& where) {
   ASSERT_TRUE(j.is_object()) << where;
   for (const auto& k : keys) EXPECT_TRUE(j.contains(k)) << where << " lacks '" << k << "'";
@@ -210,7 +217,7 @@ TEST(StatsCli, BadArgumentsExitTwo) {
 }
 
 TEST(StatsCli, HelpForEverySubcommand) {
-  for (const char* sub : {"describe", "groups", "series", "compare", "verify-paper"}) {
+  for (const char* sub : {"describe", "groups", "series", "compare", "verify-paper", "power"}) {
     const CliRun r = run({sub, "--help"});
     EXPECT_EQ(r.status, 0) << sub;
     EXPECT_NE(r.output.find("usage: mightysim stats"), std::string::npos) << sub;
@@ -272,6 +279,95 @@ TEST(StatsCli, DescribeGroupsSeriesAndCsv) {
   EXPECT_NE(md.output.find("Warning"), std::string::npos);
   const CliRun flat = run({"series", data("series.txt"), "--format", "csv"});
   EXPECT_NE(flat.output.find("lag1_autocorrelation,"), std::string::npos);
+}
+
+
+// `stats power`: R's power.t.test(delta = 0.5, sd = 1, sig.level = 0.05, power = 0.8) gives
+// n = 63.76576 (quoted by issue 13; R is not installed here), and Noether's formula gives
+// 43.78 for A12 = 0.3 at power 0.9 (tests/stats/power_test.cpp checks both by hand).
+TEST(StatsCli, PowerPrintsExactAndCeilingRuns) {
+  const CliRun w = run({"power", "--test", "welch", "--effect", "0.5"});
+  EXPECT_EQ(w.status, 0) << w.output;
+  EXPECT_NE(w.output.find("| runs per group (exact n) | 63.77 |"), std::string::npos) << w.output;
+  EXPECT_NE(w.output.find("| runs per group to use | 64 |"), std::string::npos) << w.output;
+  const CliRun m =
+      run({"power", "--test", "mann-whitney", "--effect", "0.3", "--power", "0.9"});
+  EXPECT_EQ(m.status, 0) << m.output;
+  EXPECT_NE(m.output.find("| runs per group (exact n) | 43.78 |"), std::string::npos) << m.output;
+  EXPECT_NE(m.output.find("| runs per group to use | 44 |"), std::string::npos) << m.output;
+
+  const Json j = run_json({"power", "--test", "welch", "--effect", "0.5"});
+  EXPECT_NEAR(j["exact_runs"].get<double>(), 63.76576, 2e-4);
+  EXPECT_EQ(j["runs"], 64);
+  EXPECT_EQ(j["solved_for"], "runs");
+  EXPECT_TRUE(j["simulation"].is_null());
+}
+
+TEST(StatsCli, PowerWithRunsGivesTheSmallestEffect) {
+  // By hand (power_test.cpp): 0.5 + 2.801585 / sqrt(6 * 30) = 0.708818.
+  const Json m = run_json({"power", "--test", "mann-whitney", "--runs", "30"});
+  EXPECT_EQ(m["solved_for"], "effect");
+  EXPECT_NEAR(m["effect"].get<double>(), 0.708818, 1e-5);
+  EXPECT_NEAR(m["effect_low"].get<double>(), 0.291182, 1e-5);
+  const CliRun md = run({"power", "--test", "mann-whitney", "--runs", "30"});
+  EXPECT_NE(md.output.find(">= 0.7088 or <= 0.2912"), std::string::npos) << md.output;
+  // The welch inverse round-trips through the forward computation.
+  const Json w = run_json({"power", "--test", "welch", "--runs", "64"});
+  const double d = w["effect"].get<double>();
+  const Json back = run_json({"power", "--test", "welch", "--effect", fmt_double(d)});
+  EXPECT_NEAR(back["exact_runs"].get<double>(), 64.0, 1e-6);
+  // --pairs 3 plans at alpha / 3.
+  const Json p3 = run_json({"power", "--test", "welch", "--runs", "64", "--pairs", "3"});
+  EXPECT_NEAR(p3["alpha_per_comparison"].get<double>(), 0.05 / 3, 1e-15);
+  EXPECT_GT(p3["effect"].get<double>(), d);
+}
+
+TEST(StatsCli, PowerSimulationIsReproducible) {
+  const std::vector<std::string> args = {"power",      "--test", "mann-whitney", "--runs", "20",
+                                         "--simulate", "200",    "--seed",       "5"};
+  const Json a = run_json(args);
+  const Json b = run_json(args);
+  ASSERT_TRUE(a["simulation"].is_object());
+  EXPECT_EQ(a["simulation"], b["simulation"]);
+  EXPECT_EQ(a["simulation"]["runs"], 20);
+  EXPECT_EQ(a["simulation"]["seed"], 5);
+  std::vector<std::string> other = args;
+  other.back() = "6";
+  EXPECT_NE(run_json(other)["simulation"]["rejections"], a["simulation"]["rejections"]);
+}
+
+TEST(StatsCli, PowerBadInputExitsTwoNamingOptionAndValue) {
+  const std::vector<std::pair<std::vector<std::string>, std::string>> cases = {
+      {{"power", "--test", "welch", "--effect", "0.5", "--alpha", "1.5"}, "--alpha 1.5"},
+      {{"power", "--test", "welch", "--effect", "0.5", "--alpha", "0"}, "--alpha 0"},
+      {{"power", "--test", "welch", "--effect", "0.5", "--alpha", "abc"}, "--alpha"},
+      {{"power", "--test", "welch", "--effect", "0.5", "--power", "1"}, "--power 1"},
+      {{"power", "--test", "welch", "--effect", "0.5", "--pairs", "0"}, "--pairs 0"},
+      {{"power", "--test", "mann-whitney", "--effect", "0.5"}, "--effect 0.5"},
+      {{"power", "--test", "mann-whitney", "--effect", "1.2"}, "--effect 1.2"},
+      {{"power", "--test", "welch", "--effect", "0"}, "--effect 0"},
+      {{"power", "--test", "welch", "--effect", "-0.5"}, "--effect -0.5"},
+      {{"power", "--test", "welch", "--effect", "0.5", "--runs", "30"}, "--effect and --runs"},
+      {{"power", "--test", "welch"}, "--effect"},
+      {{"power", "--test", "anova", "--effect", "0.5"}, "'anova'"},
+      {{"power", "--effect", "0.5"}, "--test"},
+      {{"power", "--test", "welch", "--runs", "1"}, "--runs 1"},
+      {{"power", "--test", "welch", "--runs", "2.5"}, "--runs"},
+      {{"power", "--test", "welch", "--effect", "0.5", "--simulate", "10", "--seed", "1"},
+       "--simulate"},
+      {{"power", "--test", "mann-whitney", "--effect", "0.3", "--simulate", "10"}, "--seed"},
+      {{"power", "--test", "mann-whitney", "--effect", "0.3", "--seed", "1"}, "--seed"},
+      {{"power", "--test", "welch", "--effect", "0.5", "extra"}, "'extra'"},
+  };
+  for (const auto& [args, named] : cases) {
+    std::string joined;
+    for (const auto& a : args) joined += a + " ";
+    SCOPED_TRACE(joined);
+    const CliRun r = run(args, true);
+    EXPECT_EQ(r.status, 2) << r.output;
+    EXPECT_NE(r.output.find("error"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find(named), std::string::npos) << r.output;
+  }
 }
 
 }  // namespace

@@ -25,9 +25,16 @@ class Xoshiro256StarStar {
   // next 64-bit output, m = x * n as a 128-bit product and l its low 64 bits, accept
   // floor(m / 2^64) unless l < (2^64 - n) mod n, in which case draw again. Unbiased.
   std::uint64_t uniform_index(std::uint64_t n);
+  // Uniform double in the open interval (0, 1): (k + 0.5) / 2^53 with k the top 53 bits of the
+  // next output, so 0 and 1 never occur and the inverse of a normal cdf stays finite.
+  double uniform_open01();
 
  private:
   std::array<std::uint64_t, 4> s_;
 };
+
+// A standard normal draw by inversion, Phi^-1(u) with u = rng.uniform_open01() and Boost.Math's
+// normal quantile: one engine output per draw, the same numbers on every platform.
+double standard_normal(Xoshiro256StarStar& rng);
 
 }  // namespace mightysim::stats

@@ -9,6 +9,7 @@
 #include "mightysim/stats/error.hpp"
 #include "mightysim/stats/multiple_testing.hpp"
 #include "mightysim/stats/paper.hpp"
+#include "mightysim/stats/power.hpp"
 #include "mightysim/stats/random.hpp"
 #include "mightysim/stats/rank_tests.hpp"
 #include "mightysim/stats/series.hpp"
