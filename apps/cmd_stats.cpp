@@ -434,16 +434,16 @@ int run_power(const Args& args) {
     a = stats::runs_for_effect(test, effect, o);
   } else {
     const auto runs = parse_uint(text("runs"), "--runs");
-    check_option("--runs", text("runs"),
-                 [&] { stats::check_runs(static_cast<double>(runs)); });
+    check_option("--runs", text("runs"), [&] { stats::check_runs(static_cast<double>(runs)); });
     a = stats::effect_for_runs(test, runs, o);
   }
 
   std::optional<out::PowerSimulationRun> sim;
   if (p.vm.count("simulate")) {
     if (test != stats::PowerTest::MannWhitney)
-      throw InputError("--simulate: the Monte Carlo check is of the Mann-Whitney test; use it "
-                       "with --test mann-whitney");
+      throw InputError(
+          "--simulate: the Monte Carlo check is of the Mann-Whitney test; use it "
+          "with --test mann-whitney");
     if (!p.vm.count("seed")) throw InputError("--simulate needs an explicit --seed");
     const auto replicates = parse_uint(text("simulate"), "--simulate");
     if (replicates < 1 || replicates > 10'000'000)
@@ -452,10 +452,9 @@ int run_power(const Args& args) {
       throw InputError("--simulate: no A12 in (0, 1) is detectable with these runs");
     const auto seed = parse_uint(text("seed"), "--seed");
     stats::Xoshiro256StarStar rng(seed);
-    sim = out::PowerSimulationRun{
-        stats::simulate_mann_whitney_power(a.runs, a.effect, a.alpha_per_comparison, replicates,
-                                           rng),
-        seed};
+    sim = out::PowerSimulationRun{stats::simulate_mann_whitney_power(
+                                      a.runs, a.effect, a.alpha_per_comparison, replicates, rng),
+                                  seed};
   } else if (p.vm.count("seed")) {
     throw InputError("--seed is only used with --simulate R");
   }

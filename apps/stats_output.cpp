@@ -587,9 +587,8 @@ std::string power_markdown(const stats::PowerAnalysis& a,
                            const std::optional<PowerSimulationRun>& sim) {
   const bool welch = a.test == stats::PowerTest::Welch;
   const std::string measure = welch ? "Cohen's d" : "A12";
-  std::string out = fmt::format("## Power analysis: {}
-
-", welch ? "Welch t-test" : "Mann-Whitney U");
+  std::string out =
+      fmt::format("## Power analysis: {}\n\n", welch ? "Welch t-test" : "Mann-Whitney U");
   out += header({"", "value"});
   out += row({"test", welch ? "two-sided two-sample t, noncentral t (equal runs and variances)"
                             : "two-sided Mann-Whitney U, Noether's formula"});
@@ -604,23 +603,21 @@ std::string power_markdown(const stats::PowerAnalysis& a,
   } else {
     out += row({"runs per group", std::to_string(a.runs)});
     out += row({"smallest detectable " + measure,
-                welch ? fmt::format("{:.4f}", a.effect)
-                      : fmt::format(">= {:.4f} or <= {:.4f}", a.effect, a.effect_low)});
+                welch            ? fmt::format("{:.4f}", a.effect)
+                : a.effect < 1.0 ? fmt::format(">= {:.4f} or <= {:.4f}", a.effect, a.effect_low)
+                                 : std::string("none in (0, 1)")});
   }
   if (sim) {
     const auto& r = sim->result;
-    out += "
-### Monte Carlo check of the Mann-Whitney test
-
-" + header({"", "value"});
+    out += "\n### Monte Carlo check of the Mann-Whitney test\n\n" + header({"", "value"});
     out += row({"replicates", std::to_string(r.replicates)});
     out += row({"seed", std::to_string(sim->seed)});
     out += row({"runs per group", std::to_string(r.runs)});
     out += row({"A12", md(r.a12)});
     out += row({"normal shift d = sqrt(2) Phi^-1(A12)", md(r.shift_d)});
     out += row({"rejections (p <= alpha per comparison)", std::to_string(r.rejections)});
-    out += row({"simulated power", fmt::format("{} (standard error {:.4f})", md(r.power),
-                                               r.standard_error)});
+    out += row({"simulated power",
+                fmt::format("{} (standard error {:.4f})", md(r.power), r.standard_error)});
   }
   return out + notes_markdown(a.notes);
 }

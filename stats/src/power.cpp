@@ -78,8 +78,7 @@ void validate(const PowerOptions& o) {
   check_power(o.power);
   check_pairs(o.pairs);
   if (!(o.power > per_comparison_alpha(o)))
-    throw InputError("power (" + detail::g6(o.power) +
-                     ") must exceed the per-comparison alpha (" +
+    throw InputError("power (" + detail::g6(o.power) + ") must exceed the per-comparison alpha (" +
                      detail::g6(per_comparison_alpha(o)) + ")");
 }
 

@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "mightysim/stats/bootstrap.hpp"
 #include "mightysim/stats/error.hpp"
 #include "mightysim/stats/random.hpp"
@@ -15,6 +17,27 @@ using testing::RelNear;
 TEST(Random, SplitMix64PublishedVector) {
   SplitMix64 sm(0);
   EXPECT_EQ(sm.next(), 0xe220a8397b1dcdafULL);
+}
+
+// uniform_open01 is (top 53 bits + 0.5) / 2^53 of the next output; standard_normal inverts
+// Phi on it, so it is the normal quantile of that number.
+TEST(Random, OpenUniformAndNormalDrawsFollowTheEngine) {
+  Xoshiro256StarStar rng(42), draws(42), normals(42);
+  const double u = (static_cast<double>(reference::kXoshiroSeed42[0] >> 11) + 0.5) * 0x1.0p-53;
+  EXPECT_EQ(draws.uniform_open01(), u);
+  EXPECT_EQ(rng.next(), reference::kXoshiroSeed42[0]);
+  const double z = standard_normal(normals);
+  EXPECT_TRUE(RelNear(0.5 * std::erfc(-z / std::sqrt(2.0)), u, 1e-14));  // Phi(z) = u
+  // 100000 draws: mean within 4 standard errors (4 / sqrt(1e5) = 0.0126) of 0, variance of 1
+  // (its standard error is sqrt(2 / 1e5) = 0.0045).
+  double sum = 0.0, sum2 = 0.0;
+  for (int i = 0; i < 100000; ++i) {
+    const double x = standard_normal(normals);
+    sum += x;
+    sum2 += x * x;
+  }
+  EXPECT_NEAR(sum / 1e5, 0.0, 0.0126);
+  EXPECT_NEAR(sum2 / 1e5, 1.0, 4 * 0.0045);
 }
 
 TEST(Random, XoshiroMatchesIndependentImplementation) {

@@ -281,7 +281,6 @@ TEST(StatsCli, DescribeGroupsSeriesAndCsv) {
   EXPECT_NE(flat.output.find("lag1_autocorrelation,"), std::string::npos);
 }
 
-
 // `stats power`: R's power.t.test(delta = 0.5, sd = 1, sig.level = 0.05, power = 0.8) gives
 // n = 63.76576 (quoted by issue 13; R is not installed here), and Noether's formula gives
 // 43.78 for A12 = 0.3 at power 0.9 (tests/stats/power_test.cpp checks both by hand).
@@ -290,8 +289,7 @@ TEST(StatsCli, PowerPrintsExactAndCeilingRuns) {
   EXPECT_EQ(w.status, 0) << w.output;
   EXPECT_NE(w.output.find("| runs per group (exact n) | 63.77 |"), std::string::npos) << w.output;
   EXPECT_NE(w.output.find("| runs per group to use | 64 |"), std::string::npos) << w.output;
-  const CliRun m =
-      run({"power", "--test", "mann-whitney", "--effect", "0.3", "--power", "0.9"});
+  const CliRun m = run({"power", "--test", "mann-whitney", "--effect", "0.3", "--power", "0.9"});
   EXPECT_EQ(m.status, 0) << m.output;
   EXPECT_NE(m.output.find("| runs per group (exact n) | 43.78 |"), std::string::npos) << m.output;
   EXPECT_NE(m.output.find("| runs per group to use | 44 |"), std::string::npos) << m.output;

@@ -135,5 +135,21 @@ TEST(Power, SimulationIsDeterministicPerSeed) {
   EXPECT_TRUE(RelNear(a.shift_d, std::sqrt(2.0) * 0.5244005127080407, 1e-12));
 }
 
+// At the worked example's 44 runs per group (A12 = 0.3, alpha = 0.05) Noether's formula
+// predicts power Phi(sqrt(6 * 44) * 0.2 - 1.959964) = Phi(1.289651) = 0.90141 (Python
+// NormalDist). With R = 2000 replicates the estimate's standard error is
+// sqrt(0.9 * 0.1 / 2000) = 0.0067; the tolerance is 4 of them, 0.027. Noether's formula is a
+// normal approximation, conservative for a normal shift: a long run (`mightysim stats power
+// --test mann-whitney --effect 0.3 --power 0.9 --simulate 20000 --seed 1`) gives 0.91875 with
+// standard error 0.0019, 0.017 above it, inside the tolerance.
+TEST(Power, SimulationLandsNearNoethersPower) {
+  for (std::uint64_t seed : {1u, 2u}) {
+    Xoshiro256StarStar rng(seed);
+    const auto s = simulate_mann_whitney_power(44, 0.3, 0.05, 2000, rng);
+    EXPECT_NEAR(s.power, 0.90141, 4 * std::sqrt(0.9 * 0.1 / 2000)) << "seed " << seed;
+    EXPECT_TRUE(RelNear(s.standard_error, std::sqrt(s.power * (1 - s.power) / 2000), 1e-12));
+  }
+}
+
 }  // namespace
 }  // namespace mightysim::stats

@@ -93,7 +93,7 @@ struct PowerAnalysis {
   PowerOptions options;
   double alpha_per_comparison = 0.05;
   bool solve_for_runs = true;
-  double effect = 0.0;  // Cohen's d (welch) or A12 (mann-whitney); given or the smallest found
+  double effect = 0.0;      // Cohen's d (welch) or A12 (mann-whitney); given or the smallest found
   double effect_low = 0.0;  // mann-whitney, runs given: 0.5 - delta (A12 <= it is detected too)
   double exact_runs = 0.0;  // continuous n per group; given or computed
   std::size_t runs = 0;     // runs per group to use: ceil(exact_runs), at least 2
