@@ -91,16 +91,21 @@ std::string detectable_effects_text(const std::vector<std::vector<double>>& grou
   if (!(o.power > st::per_comparison_alpha(o))) return "";
   const auto d = st::effect_for_runs(st::PowerTest::Welch, runs, o);
   const auto a = st::effect_for_runs(st::PowerTest::MannWhitney, runs, o);
-  const std::string a12 =
-      a.effect < 1.0 ? fmt::format("A12 >= {:.3f} or A12 <= {:.3f}", a.effect, a.effect_low)
-                     : std::string("no A12 at all");
+  const std::string mann_whitney =
+      a.effect < 1.0
+          ? fmt::format(" and A12 >= {:.3f} or A12 <= {:.3f} (Mann-Whitney U, Noether's formula)",
+                        a.effect, a.effect_low)
+          : std::string(
+                "; the Mann-Whitney U test (Noether's formula) detects no A12 at all "
+                "with so few runs");
   return fmt::format(
       "**Power.** With {} runs per condition and {} pair(s), each pair tested at alpha / {} = {} "
       "(Bonferroni, the first step of Holm), the comparison detects at 80 % power (two-sided) "
-      "only Cohen's |d| >= {:.3f} (Welch t-test, normal data with equal variances) and {} "
-      "(Mann-Whitney U, Noether's formula). Smaller differences can go undetected; `mightysim "
-      "stats power` gives the runs a smaller effect needs.\n\n",
-      runs, pairs, pairs, num(st::per_comparison_alpha(o), 4), d.effect, a12);
+      "only Cohen's |d| >= {:.3f} (Welch t-test, normal data with equal variances){}. Smaller "
+      "differences can go undetected; `mightysim stats power` gives the runs a smaller effect "
+      "needs.\n\n",
+      runs, pairs, pairs, fmt::format("{:.4g}", st::per_comparison_alpha(o)), d.effect,
+      mann_whitney);
 }
 
 // A fitness value: integral values as integers (the paper's Table 1), others with 3 decimals.

@@ -460,6 +460,29 @@ TEST_P(PairwiseTables, KConditionsGiveKChooseTwoTables) {
 
 INSTANTIATE_TEST_SUITE_P(Reports, PairwiseTables, ::testing::Values(2, 3, 4));
 
+// The run-level section says what the runs could detect at 80 % power. 30 runs, 1 pair,
+// alpha 0.05: d = 0.7356 (noncentral t; an independent quadrature,
+// tests/stats/reference/power_check.py 30,0.7356219641260182,0.05, gives power 0.8000000) and
+// A12 = 0.5 +- (1.959964 + 0.841621) / sqrt(6 * 30) = 0.5 +- 0.208818 (Noether, by hand).
+// 3 runs and 3 pairs (the golden folder) detect no A12: delta = 0.76 > 0.5.
+TEST(ReportRunLevel, StatesTheSmallestDetectableEffects) {
+  TempDir tmp;
+  FakeStudy f;
+  f.runs = 30;
+  f.generations = 5;
+  write_fake_study(tmp.path() / "res", f);
+  write_report(tmp.path() / "res", tmp.path() / "rep", quiet());
+  const std::string md = read_text(tmp.path() / "rep" / "report.md");
+  EXPECT_NE(md.find("**Power.** With 30 runs per condition and 1 pair(s), each pair tested at "
+                    "alpha / 1 = 0.05 "),
+            std::string::npos)
+      << md;
+  EXPECT_NE(md.find("Cohen's |d| >= 0.736 (Welch t-test"), std::string::npos) << md;
+  EXPECT_NE(md.find("A12 >= 0.709 or A12 <= 0.291 (Mann-Whitney U"), std::string::npos) << md;
+  const std::string golden = read_text(kSmall / "expected-report" / "report.md");
+  EXPECT_NE(golden.find("detects no A12 at all with so few runs"), std::string::npos);
+}
+
 TEST(ReportGenerality, FourConditionsRender) {
   TempDir tmp;
   FakeStudy f;

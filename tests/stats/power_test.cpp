@@ -48,6 +48,15 @@ TEST(Power, TTestInverseRoundTrips) {
   EXPECT_GT(d, t_test_detectable_d(30.0, o));
 }
 
+// The golden report's case (3 runs, 3 pairs): d = 4.18396, for which the independent
+// quadrature `python3 tests/stats/reference/power_check.py 3,4.183959878481385,0.0166666666667`
+// gives power 0.8000011 (its error at df = 4 is about 1e-6), and 30 runs, 1 pair: d = 0.735622,
+// power 0.8000000 by the same script.
+TEST(Power, TTestDetectableDMatchesAnIndependentQuadrature) {
+  EXPECT_TRUE(RelNear(t_test_detectable_d(3.0, options(0.05, 0.8, 3)), 4.183960, 1e-5));
+  EXPECT_TRUE(RelNear(t_test_detectable_d(30.0, options(0.05, 0.8)), 0.7356220, 1e-6));
+}
+
 TEST(Power, TTestLargeEffectNeedsTheMinimumOfTwoRuns) {
   const auto a = runs_for_effect(PowerTest::Welch, 50.0, options(0.05, 0.8));
   EXPECT_EQ(a.exact_runs, 2.0);
