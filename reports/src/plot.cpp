@@ -230,7 +230,7 @@ std::string line_chart_svg(const LineChart& chart) {
   for (double v : yt.values)
     ylab_w = std::max(ylab_w, text_width(tick_label(v, yt.decimals), kTickFont));
   const double left = 12 + kLabelFont + 12 + ylab_w + 8;
-  double legend_w = text_width(chart.band_label, kLegendFont);
+  double legend_w = text_width("shaded: " + chart.band_label, kLegendFont) - 50;
   for (const Series& s : chart.series)
     legend_w = std::max(legend_w, text_width(s.label, kLegendFont));
   legend_w += 20 + 40 + 10 + 16;
@@ -320,6 +320,12 @@ std::string line_chart_svg(const LineChart& chart) {
   double lyy = y0 + 10;
   for (std::size_t i = 0; i < k; ++i) {
     const SeriesStyle st = series_style(i);
+    // A series' band swatch: its own colour at the band's opacity, behind its line.
+    if (!chart.series[i].low.empty())
+      out += fmt::format(
+          "<rect class=\"legend-band\" x=\"{}\" y=\"{}\" width=\"40\" height=\"12\" "
+          "fill=\"{}\" fill-opacity=\"0.16\"/>\n",
+          px(lx), px(lyy - 6), st.colour);
     out += fmt::format(
         "<line class=\"legend\" x1=\"{}\" y1=\"{}\" x2=\"{}\" y2=\"{}\" stroke=\"{}\" "
         "stroke-width=\"2\"{}/>\n",
@@ -330,13 +336,8 @@ std::string line_chart_svg(const LineChart& chart) {
   }
   bool any_band = false;
   for (const Series& s : chart.series) any_band = any_band || !s.low.empty();
-  if (any_band) {
-    out += fmt::format(
-        "<rect x=\"{}\" y=\"{}\" width=\"40\" height=\"12\" fill=\"#000000\" "
-        "fill-opacity=\"0.16\"/>\n",
-        px(lx), px(lyy - 6));
-    text(out, lx + 50, lyy + kLegendFont * 0.35, chart.band_label, kLegendFont);
-  }
+  // The bands' meaning in words: each swatch above already shows its series' band colour.
+  if (any_band) text(out, lx, lyy + kLegendFont * 0.35, "shaded: " + chart.band_label, kLegendFont);
   out += "</svg>\n";
   return out;
 }

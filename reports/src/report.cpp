@@ -21,6 +21,7 @@
 #include "mightysim/stats/compare.hpp"
 #include "mightysim/stats/descriptive.hpp"
 #include "mightysim/stats/error.hpp"
+#include "mightysim/stats/paper.hpp"
 #include "mightysim/stats/power.hpp"
 #include "mightysim/stats/series.hpp"
 #include "mightysim/stats/two_sample.hpp"
@@ -290,6 +291,48 @@ std::string value_across(const ResultsFolder& r, const std::string& key) {
   return join(parts, ", ", ", ");
 }
 
+// The paper's architecture under a condition's name (ff, td1, td2), if it is one of them.
+const st::PaperArchitecture* paper_architecture(const std::string& condition) {
+  for (const auto& a : st::paper_architectures())
+    if (a.condition == condition) return &a;
+  return nullptr;
+}
+
+// The paper's values apply when every condition carries one of its architectures' names.
+bool conditions_are_the_papers(const ResultsFolder& r) {
+  return !r.conditions.empty() &&
+         std::all_of(r.conditions.begin(), r.conditions.end(), [](const ConditionResults& c) {
+           return paper_architecture(c.condition.name) != nullptr;
+         });
+}
+
+// Which of the two rules that decide the paper's numbers the study used (docs/reproduction.md:
+// the coverage stop and the evaluation state).
+std::string profile_sentence(const ResultsFolder& r) {
+  // A folder written before a key existed has no value for it.
+  const auto shown = [&](const std::string& key) {
+    const std::string v = value_across(r, key);
+    return v == "?" ? std::string("not recorded in this folder") : md_escape(v);
+  };
+  return fmt::format(
+      "This study's profile: `fitness.coverage_target` = {} (0 = all cells, the text's rule; the "
+      "listing stops at 100) and `fitness.state` = {} (`clean`, the text's; `carried`, the "
+      "listing's).",
+      shown("fitness.coverage_target"), shown("fitness.state"));
+}
+
+// True when every condition's coverage phase lasts until all cells are covered (target 0, or
+// the world's cell count).
+bool uses_all_cells_rule(const ResultsFolder& r) {
+  return std::all_of(r.conditions.begin(), r.conditions.end(), [](const ConditionResults& c) {
+    const auto it = c.condition.config.find("fitness.coverage_target");
+    if (it == c.condition.config.end()) return false;
+    const results::World& w = c.condition.world;
+    const long cells = std::lround(w.width / w.cell) * std::lround(w.height / w.cell);
+    return it->second == "0" || it->second == std::to_string(cells);
+  });
+}
+
 std::string pair_name(const std::string& a, const std::string& b) {
   return a + " vs " + b;
 }
@@ -494,6 +537,7 @@ ReportOutcome write_report(const fs::path& results_dir, const fs::path& out_dir,
       "prints. Beside it, the distribution of the final fitness over the runs and the mean of its "
       "two parts.\n\n";
   {
+    const bool paper = conditions_are_the_papers(r);
     MdTable t{{"Condition", "Best fitness", "Best run", "Runs", "Mean final", "SD", "Median",
                "Mean coverage part", "Mean charge part"},
               {false, true, true, true, true, true, true, true, true},
@@ -501,6 +545,12 @@ ReportOutcome write_report(const fs::path& results_dir, const fs::path& out_dir,
     Csv csv{{"condition", "best_fitness", "best_run", "runs", "mean_fitness", "sd_fitness",
              "median_fitness", "mean_coverage", "mean_charge"},
             {}};
+    if (paper) {
+      t.header.insert(t.header.begin() + 2, "Paper best fitness");
+      t.right.insert(t.right.begin() + 2, true);
+      csv.header.push_back("paper_best_fitness");
+    }
+    std::vector<std::string> differences;
     Csv finals{{"condition", "run", "seed", "fitness", "coverage", "charge", "cells",
                 "coverage_bonus", "charge_bonus", "steps_coverage", "steps_charge"},
                {}};
@@ -509,6 +559,11 @@ ReportOutcome write_report(const fs::path& results_dir, const fs::path& out_dir,
       if (tr.empty()) {
         t.rows.push_back({md_escape(c.condition.name), "—", "—", "0", "—", "—", "—", "—", "—"});
         csv.rows.push_back({c.condition.name, "", "", "0", "", "", "", "", ""});
+        if (paper) {
+          const double printed = paper_architecture(c.condition.name)->best_fitness;
+          t.rows.back().insert(t.rows.back().begin() + 2, fitness_text(printed));
+          csv.rows.back().push_back(csv_num(printed));
+        }
         continue;
       }
       std::vector<double> f, cov, chg;
@@ -539,8 +594,27 @@ ReportOutcome write_report(const fs::path& results_dir, const fs::path& out_dir,
       csv.rows.push_back({c.condition.name, csv_num(best.fitness), fmt::format("{}", best.run),
                           fmt::format("{}", tr.size()), csv_num(mean_f), csv_num(sd_f),
                           csv_num(median_f), csv_num(mean_cov), csv_num(mean_chg)});
+      if (paper) {
+        const double printed = paper_architecture(c.condition.name)->best_fitness;
+        t.rows.back().insert(t.rows.back().begin() + 2, fitness_text(printed));
+        csv.rows.back().push_back(csv_num(printed));
+        const double difference = best.fitness - printed;
+        differences.push_back(fmt::format("{} {}{}", md_escape(c.condition.name),
+                                          difference >= 0 ? "+" : "", fitness_text(difference)));
+      }
     }
     md += t.text() + "\n";
+    if (paper)
+      md += fmt::format(
+          "*Paper best fitness* is the paper's Table 1 (the conditions carry its architectures' "
+          "names). Best fitness minus the paper's: {}. {}\n\n",
+          differences.empty() ? std::string("no condition has a complete run")
+                              : join(differences, ", ", ", "),
+          profile_sentence(r));
+    else
+      md +=
+          "No paper values apply: the paper's Table 1 compares conditions named ff, td1 and td2 "
+          "(configs/paper.ini), and this study's are others.\n\n";
     if (min_runs < 2) md += "With a single run in a condition its SD is undefined (—).\n\n";
     md += "Files: `table1_best_fitness.csv`; every run's final fitness in `final_fitness.csv`.\n\n";
     writer.write("table1_best_fitness.csv", csv);
@@ -576,12 +650,61 @@ ReportOutcome write_report(const fs::path& results_dir, const fs::path& out_dir,
     writer.write("figure8_average_fitness.svg", plot::line_chart_svg(chart));
     writer.write("curves.csv", csv);
     md += "![Figure 8: mean gbest fitness per generation](figure8_average_fitness.svg)\n\n";
+    // The early generations, where the curves leave the plateau and separate: the first 10 %,
+    // or up to the generation by which every curve has made 95 % of its gain, if later.
+    std::size_t last_generation = 0, early_end = 0;
+    for (const auto& sr : chart.series)
+      last_generation = std::max(last_generation, sr.x.empty() ? 0 : sr.x.size() - 1);
+    early_end = (last_generation + 9) / 10;
+    for (std::size_t i : with_data)
+      if (const auto g = reach_generation(curves[i].mean, 0.95))
+        early_end = std::max<std::size_t>(early_end, static_cast<std::size_t>(*g));
+    const bool early_panel = last_generation >= 20 && early_end < last_generation / 2;
+    if (early_panel) {
+      plot::LineChart early = chart;
+      early.title = fmt::format("Generations 0-{}: where the curves separate", early_end);
+      for (auto& sr : early.series) {
+        const std::size_t n = std::min(sr.x.size(), early_end + 1);
+        sr.x.resize(n);
+        sr.y.resize(n);
+        if (!sr.low.empty()) sr.low.resize(n), sr.high.resize(n);
+      }
+      writer.write("figure8_early_generations.svg", plot::line_chart_svg(early));
+      md += fmt::format(
+          "![Figure 8, generations 0-{0}](figure8_early_generations.svg)\n\n"
+          "*Figure 8, early generations.* The same curves and bands over generations 0-{0} (the "
+          "first 10 % of the generations, or until every curve has made 95 % of its total "
+          "improvement, whichever is later), where the curves leave the plateau.\n\n",
+          early_end);
+    } else {
+      fs::remove(out_dir / "figure8_early_generations.svg", ec);  // a previous report's
+    }
     md += fmt::format(
         "*Figure 8.* The mean over the runs of the all-time best (gbest) fitness at each "
         "generation, per condition, "
         "with the 95% confidence band of the mean (mean ± t(0.975, n-1) · sd / sqrt(n)){}. Data: "
         "`curves.csv`.\n\n",
         min_runs < 2 ? "; a condition with a single run has no band" : "");
+    if (conditions_are_the_papers(r)) {
+      std::vector<std::string> ours;
+      for (std::size_t i : with_data) {
+        const std::string& name = r.conditions[i].condition.name;
+        const st::PaperArchitecture* a = paper_architecture(name);
+        const double mean = st::mean(curves[i].mean);
+        ours.push_back(fmt::format("{} {} (paper {}, difference {:+.3f})", md_escape(name),
+                                   fix3(mean), a->curve.mean, mean - std::stod(a->curve.mean)));
+      }
+      md += fmt::format(
+          "The paper's Tables 2-4 give the mean of each average curve over its 1001 generations. "
+          "Ours, over generations 0-{}: {}. {}\n\n",
+          value_across(r, "pso.generations"),
+          ours.empty() ? std::string("no condition has a complete run") : join(ours, "; ", "; "),
+          profile_sentence(r));
+    } else {
+      md +=
+          "No paper values apply: the paper's curve means (Tables 2-4) belong to conditions named "
+          "ff, td1 and td2.\n\n";
+    }
   }
 
   // ---- 4. Tables 2.. (the paper's analysis) --------------------------------------------------
@@ -984,10 +1107,11 @@ ReportOutcome write_report(const fs::path& results_dir, const fs::path& out_dir,
   md += "## 7. Convergence\n\n";
   md +=
       "The first generation at which a condition's mean curve reaches 90%, 95% and 99% of its "
-      "total improvement "
-      "(final mean minus generation-0 mean). A fraction of the final value would say nothing here: "
-      "under the 400-cell "
-      "rule every curve starts near its final value.\n\n";
+      "total improvement (final mean minus generation-0 mean).";
+  md += uses_all_cells_rule(r) ? " A fraction of the final value would say nothing here: under "
+                                 "the all-cells (400-cell) rule every curve starts near its "
+                                 "final value.\n\n"
+                               : "\n\n";
   {
     MdTable t{{"Condition", "Generation 0 mean", "Final mean", "Improvement", "90%", "95%", "99%"},
               {false, true, true, true, true, true, true},

@@ -64,11 +64,20 @@ double printed_half_unit(std::string_view printed) {
   return 0.5 * std::pow(10.0, -decimals);
 }
 
+const std::vector<PaperArchitecture>& paper_architectures() {
+  static const std::vector<PaperArchitecture> architectures = {
+      {"ff", "Feed-Forward", 9671, {"No Delay", "8602.905", "2030651", 1001}},
+      {"td1", "Recurrent, Td= 1", 9677, {"Delay = 1", "8507.866", "2143944", 1001}},
+      {"td2", "Recurrent, Td= 2", 9676, {"Delay = 2", "8538.431", "2268166", 1001}},
+  };
+  return architectures;
+}
+
 const std::vector<PaperTable>& paper_tables() {
   static const std::vector<PaperTable> tables = [] {
-    const PaperSample no_delay{"No Delay", "8602.905", "2030651", 1001};
-    const PaperSample delay1{"Delay = 1", "8507.866", "2143944", 1001};
-    const PaperSample delay2{"Delay = 2", "8538.431", "2268166", 1001};
+    const PaperSample& no_delay = paper_architectures()[0].curve;
+    const PaperSample& delay1 = paper_architectures()[1].curve;
+    const PaperSample& delay2 = paper_architectures()[2].curve;
     std::vector<PaperTable> t(3);
     t[0] = {2,
             no_delay,

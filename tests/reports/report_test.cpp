@@ -1,6 +1,7 @@
 #include <fmt/core.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <nlohmann/json.hpp>
 #include <regex>
@@ -631,4 +632,124 @@ TEST(ReportInput, ReaderParsesTheWorldFromCanonicalStrings) {
   EXPECT_TRUE(mightysim::results::parse_world({{"world.obstacle", "none"}}).obstacles.empty());
   EXPECT_THROW(mightysim::results::parse_world({{"world.charger", "0 0 20"}}),
                mightysim::InputError);
+}
+
+// ---- the paper beside us, the convergence note, Figure 8's early panel and legend -------------
+
+TEST(ReportPaper, ThePapersConditionNamesGetItsTable1AndCurveMeans) {
+  TempDir tmp;
+  FakeStudy f;
+  f.conditions = {"ff", "td1", "td2"};
+  f.config = {{"fitness.coverage_target", "100"}, {"fitness.state", "carried"}};
+  write_fake_study(tmp.path() / "res", f);
+  write_report(tmp.path() / "res", tmp.path() / "rep", quiet());
+  // The paper's Table 1 (9671, 9677, 9676) and the means of Tables 2-4, as printed.
+  const std::map<std::string, std::pair<double, double>> paper = {
+      {"ff", {9671, 8602.905}}, {"td1", {9677, 8507.866}}, {"td2", {9676, 8538.431}}};
+  const CsvFile t1 = read_csv(tmp.path() / "rep" / "table1_best_fitness.csv");
+  const CsvFile finals = read_csv(tmp.path() / "rep" / "final_fitness.csv");
+  const CsvFile curves = read_csv(tmp.path() / "rep" / "curves.csv");
+  const std::string md = read_text(tmp.path() / "rep" / "report.md");
+  ASSERT_EQ(t1.rows.size(), 3u);
+  for (const auto& row : t1.rows) {
+    const std::string& name = row[t1.column("condition")];
+    EXPECT_EQ(std::stod(row[t1.column("paper_best_fitness")]), paper.at(name).first);
+    double best = -1, curve_sum = 0;
+    int points = 0;
+    for (const auto& fr : finals.rows)
+      if (fr[finals.column("condition")] == name)
+        best = std::max(best, std::stod(fr[finals.column("fitness")]));
+    for (const auto& cr : curves.rows)
+      if (cr[curves.column("condition")] == name)
+        curve_sum += std::stod(cr[curves.column("mean")]), ++points;
+    const double difference = best - paper.at(name).first;  // integral: the fake's are integers
+    EXPECT_NE(md.find(fmt::format("{} {}", name, difference)), std::string::npos) << name << md;
+    const double curve_mean = curve_sum / points;
+    EXPECT_NE(md.find(fmt::format("{} {:.3f} (paper {:.3f}, difference {:+.3f})", name, curve_mean,
+                                  paper.at(name).second, curve_mean - paper.at(name).second)),
+              std::string::npos)
+        << name;
+  }
+  EXPECT_NE(md.find("| Paper best fitness |"), std::string::npos);
+  EXPECT_NE(md.find("`fitness.coverage_target` = 100"), std::string::npos);
+  EXPECT_NE(md.find("`fitness.state` = carried"), std::string::npos);
+  EXPECT_EQ(md.find("No paper values apply"), std::string::npos);
+}
+
+TEST(ReportPaper, OtherConditionNamesSayThatNoPaperValuesApply) {
+  TempDir tmp;
+  FakeStudy f;
+  f.conditions = {"ff", "wide"};
+  write_fake_study(tmp.path() / "res", f);
+  write_report(tmp.path() / "res", tmp.path() / "rep", quiet());
+  const std::string md = read_text(tmp.path() / "rep" / "report.md");
+  EXPECT_EQ(md.find("Paper best fitness"), std::string::npos);
+  EXPECT_NE(md.find("No paper values apply: the paper's Table 1"), std::string::npos);
+  EXPECT_NE(md.find("No paper values apply: the paper's curve means"), std::string::npos);
+  const CsvFile t1 = read_csv(tmp.path() / "rep" / "table1_best_fitness.csv");
+  EXPECT_EQ(std::find(t1.header.begin(), t1.header.end(), "paper_best_fitness"), t1.header.end());
+}
+
+TEST(ReportConvergence, TheAllCellsSentenceOnlyUnderThatRule) {
+  const std::string sentence = "under the all-cells (400-cell) rule";
+  for (const auto& [target, expected] :
+       std::vector<std::pair<std::string, bool>>{{"0", true}, {"400", true}, {"100", false}}) {
+    TempDir tmp;
+    FakeStudy f;
+    f.config = {{"fitness.coverage_target", target}};
+    write_fake_study(tmp.path() / "res", f);
+    write_report(tmp.path() / "res", tmp.path() / "rep", quiet());
+    const std::string md = read_text(tmp.path() / "rep" / "report.md");
+    EXPECT_EQ(md.find(sentence) != std::string::npos, expected) << "coverage_target " << target;
+  }
+}
+
+TEST(ReportFigure8, EarlyPanelShowsTheGenerationsWhereTheCurvesStillRise) {
+  TempDir tmp;
+  FakeStudy f;
+  f.generations = 200;
+  f.improve_until = 8;  // every curve is flat after generation 8: 95 % of the gain by then
+  write_fake_study(tmp.path() / "res", f);
+  write_report(tmp.path() / "res", tmp.path() / "rep", quiet());
+  // 10 % of 200 generations is 20, later than generation 8: the panel shows generations 0-20.
+  const std::string svg = read_text(tmp.path() / "rep" / "figure8_early_generations.svg");
+  const auto lines = svg_elements(svg, "polyline", "series");
+  ASSERT_EQ(lines.size(), 2u);
+  for (const auto& line : lines) {
+    const std::string& points = line.at("points");
+    EXPECT_EQ(std::count(points.begin(), points.end(), ','), 21) << line.at("data-label");
+  }
+  const std::string md = read_text(tmp.path() / "rep" / "report.md");
+  EXPECT_NE(md.find("![Figure 8, generations 0-20](figure8_early_generations.svg)"),
+            std::string::npos);
+
+  // A study whose curves rise to the end has no early panel (nor a stale one).
+  FakeStudy late;
+  late.generations = 200;
+  write_fake_study(tmp.path() / "late", late);
+  write_report(tmp.path() / "late", tmp.path() / "rep", quiet());
+  EXPECT_FALSE(fs::exists(tmp.path() / "rep" / "figure8_early_generations.svg"));
+}
+
+TEST(ReportFigure8, EachLegendEntryShowsItsOwnBandColour) {
+  TempDir tmp;
+  FakeStudy f;
+  f.conditions = {"a", "b", "c"};
+  write_fake_study(tmp.path() / "res", f);
+  write_report(tmp.path() / "res", tmp.path() / "rep", quiet());
+  const std::string svg = read_text(tmp.path() / "rep" / "figure8_average_fitness.svg");
+  const auto bands = svg_elements(svg, "polygon", "band");
+  const auto swatches = svg_elements(svg, "rect", "legend-band");
+  ASSERT_EQ(bands.size(), 3u);
+  ASSERT_EQ(swatches.size(), bands.size());
+  for (std::size_t i = 0; i < bands.size(); ++i) {
+    EXPECT_EQ(swatches[i].at("fill"), bands[i].at("fill"));
+    EXPECT_EQ(swatches[i].at("fill-opacity"), bands[i].at("fill-opacity"));
+  }
+  // Nothing else is translucent: no shared swatch of one colour for all the bands.
+  std::size_t translucent = 0;
+  for (auto at = svg.find("fill-opacity"); at != std::string::npos;
+       at = svg.find("fill-opacity", at + 1))
+    ++translucent;
+  EXPECT_EQ(translucent, bands.size() + swatches.size());
 }

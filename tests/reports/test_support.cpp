@@ -82,6 +82,7 @@ void write_fake_study(const fs::path& dir, const FakeStudy& study) {
                {"world.obstacle", "-1 30 40 40; 45 65 55 101"},
                {"world.start", "10 10 0"},
                {"world.width", "100"}};
+  for (const auto& [key, value] : study.config) base[key] = value;
   Json m;
   m["format"] = "mightysim-results/1";
   m["program_version"] = "0.1.0";
@@ -107,7 +108,8 @@ void write_fake_study(const fs::path& dir, const FakeStudy& study) {
           "generation,gbest_fitness,gbest_coverage,gbest_charge,population_mean,population_best\n";
       double f = 500 + std::floor(rng.uniform() * 20);
       for (int g = 0; g <= study.generations; ++g) {
-        if (g > 0 && rng.uniform() < 0.4)
+        const bool may_improve = study.improve_until < 0 || g <= study.improve_until;
+        if (g > 0 && rng.uniform() < 0.4 && may_improve)
           f += std::floor(rng.uniform() * 10 + study.drift * static_cast<double>(c));
         gen += fmt::format("{},{},{},{},{},{}\n", g, f, f - 100, 100, f - 20, f - 3);
       }

@@ -31,6 +31,8 @@ struct FakeStudy {
   int generations = 30;
   std::uint64_t seed = 1;
   double drift = 0;
+  int improve_until = -1;  // the last generation whose gbest may improve; -1: every one
+  std::map<std::string, std::string> config;  // keys added to (or replacing) the base config
 };
 void write_fake_study(const fs::path& dir, const FakeStudy& study);
 

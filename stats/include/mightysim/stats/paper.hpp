@@ -38,6 +38,16 @@ struct PaperTable {
 
 const std::vector<PaperTable>& paper_tables();
 
+// The paper's three architectures under the condition names of configs/paper.ini: Table 1's best
+// fitness and the average curve's summary as Tables 2-4 print it.
+struct PaperArchitecture {
+  std::string condition;  // ff, td1, td2
+  std::string label;      // the paper's name, as Table 1 prints it
+  double best_fitness = 0;
+  PaperSample curve;
+};
+const std::vector<PaperArchitecture>& paper_architectures();
+
 // Half a unit in the last printed digit: "0.947157" -> 5e-7, "2030651" -> 0.5.
 double printed_half_unit(std::string_view printed);
 
