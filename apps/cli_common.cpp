@@ -2,7 +2,7 @@
 
 #include <fmt/core.h>
 
-#include "mightysim/error.hpp"
+#include "mightysim/core/error.hpp"
 #include "mightysim/study.hpp"
 
 namespace mightysim::cli {

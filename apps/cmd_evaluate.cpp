@@ -3,9 +3,9 @@
 #include <algorithm>
 
 #include "cli_common.hpp"
-#include "mightysim/error.hpp"
+#include "mightysim/core/error.hpp"
+#include "mightysim/core/io.hpp"
 #include "mightysim/evaluator.hpp"
-#include "mightysim/io.hpp"
 #include "mightysim/training.hpp"
 
 namespace mightysim::cli {

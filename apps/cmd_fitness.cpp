@@ -2,7 +2,7 @@
 
 #include "commands.hpp"
 #include "mightysim/config_loader.hpp"
-#include "mightysim/error.hpp"
+#include "mightysim/core/error.hpp"
 #include "mightysim/fitness.hpp"
 
 namespace mightysim::cli {

@@ -7,7 +7,7 @@
 
 #include "cli_common.hpp"
 #include "commands.hpp"
-#include "mightysim/error.hpp"
+#include "mightysim/core/error.hpp"
 #include "mightysim/reports/report.hpp"
 
 namespace mightysim::cli {

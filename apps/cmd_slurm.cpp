@@ -11,8 +11,8 @@
 #include <sstream>
 
 #include "cli_common.hpp"
-#include "mightysim/error.hpp"
-#include "mightysim/io.hpp"
+#include "mightysim/core/error.hpp"
+#include "mightysim/core/io.hpp"
 #include "mightysim/sha256.hpp"
 #include "mightysim/slurm.hpp"
 #include "mightysim/study.hpp"

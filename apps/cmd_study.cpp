@@ -10,7 +10,7 @@
 #include <sstream>
 
 #include "cli_common.hpp"
-#include "mightysim/error.hpp"
+#include "mightysim/core/error.hpp"
 #include "mightysim/parameters.hpp"
 #include "mightysim/reports/report.hpp"
 #include "mightysim/study.hpp"

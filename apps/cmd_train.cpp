@@ -4,8 +4,8 @@
 #include <nlohmann/json.hpp>
 
 #include "cli_common.hpp"
-#include "mightysim/error.hpp"
-#include "mightysim/io.hpp"
+#include "mightysim/core/error.hpp"
+#include "mightysim/core/io.hpp"
 #include "mightysim/trial_files.hpp"
 
 namespace mightysim::cli {

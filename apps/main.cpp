@@ -7,8 +7,8 @@
 #include <string_view>
 
 #include "commands.hpp"
-#include "mightysim/error.hpp"
-#include "mightysim/fault.hpp"
+#include "mightysim/core/error.hpp"
+#include "mightysim/core/fault.hpp"
 #include "mightysim/stats/error.hpp"
 
 namespace {

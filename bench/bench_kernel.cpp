@@ -16,8 +16,8 @@
 #include <ctime>
 #include <vector>
 
+#include "mightysim/core/rng.hpp"
 #include "mightysim/evaluator.hpp"
-#include "mightysim/rng.hpp"
 
 namespace {
 

@@ -10,7 +10,7 @@
 
 #include "fuzz_common.hpp"
 #include "mightysim/config_loader.hpp"
-#include "mightysim/error.hpp"
+#include "mightysim/core/error.hpp"
 #include "mightysim/manifest.hpp"
 #include "mightysim/parameters.hpp"
 #include "mightysim/study.hpp"

@@ -15,10 +15,10 @@
 #include <string_view>
 
 #include "fuzz_common.hpp"
-#include "mightysim/error.hpp"
+#include "mightysim/core/error.hpp"
 #include "mightysim/manifest.hpp"
 #include "mightysim/reports/report.hpp"
-#include "mightysim/results_reader.hpp"
+#include "mightysim/results/reader.hpp"
 #include "mightysim/stats/error.hpp"
 
 namespace {

@@ -5,7 +5,7 @@
 #include <cstdint>
 #include <string_view>
 
-#include "mightysim/error.hpp"
+#include "mightysim/core/error.hpp"
 #include "mightysim/network.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

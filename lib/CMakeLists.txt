@@ -1,15 +1,12 @@
-# Fault injection points (MIGHTYSIM_FAULT, docs/reliability.md): below the engine and the
-# reports, which both write results-folder files.
-add_library(mightysim_fault src/fault.cpp)
-add_library(mightysim::fault ALIAS mightysim_fault)
-target_include_directories(mightysim_fault PUBLIC include)
-target_link_libraries(mightysim_fault PRIVATE fmt::fmt)
+# The modules, bottom to top (docs/architecture.md); each has its own include folder, so a
+# module sees only the headers of the modules it links.
+add_subdirectory(core)
+add_subdirectory(results)
 
 # The engine: world, robot, controllers, PSO, fitness and the experiment glue.
 add_library(mightysim_lib
   src/config_loader.cpp
   src/evaluator.cpp
-  src/io.cpp
   src/manifest.cpp
   src/model.cpp
   src/network.cpp
@@ -32,13 +29,7 @@ add_library(mightysim_lib
 )
 add_library(mightysim::lib ALIAS mightysim_lib)
 target_include_directories(mightysim_lib PUBLIC include)
-target_link_libraries(mightysim_lib PUBLIC mightysim::fault Eigen3::Eigen Boost::program_options fmt::fmt nlohmann_json::nlohmann_json)
+target_link_libraries(mightysim_lib PUBLIC mightysim::core Eigen3::Eigen Boost::program_options fmt::fmt nlohmann_json::nlohmann_json)
 # GCC 12 reports false "uninitialized" warnings inside its own AVX-512 intrinsics headers when
 # Eigen's packet code is inlined (a known GCC issue); they say nothing about our code.
 set_source_files_properties(src/evaluator.cpp PROPERTIES COMPILE_OPTIONS "-Wno-maybe-uninitialized;-Wno-uninitialized")
-
-# The results-folder reader on its own, so that the reports link it without the simulator.
-add_library(mightysim_results src/results_reader.cpp)
-add_library(mightysim::results ALIAS mightysim_results)
-target_include_directories(mightysim_results PUBLIC include)
-target_link_libraries(mightysim_results PRIVATE fmt::fmt nlohmann_json::nlohmann_json)

@@ -6,4 +6,4 @@ add_library(mightysim_reports
 )
 add_library(mightysim::reports ALIAS mightysim_reports)
 target_include_directories(mightysim_reports PUBLIC include)
-target_link_libraries(mightysim_reports PUBLIC mightysim::results mightysim::stats PRIVATE mightysim::fault fmt::fmt)
+target_link_libraries(mightysim_reports PUBLIC mightysim::results mightysim::stats PRIVATE mightysim::core fmt::fmt)

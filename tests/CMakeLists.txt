@@ -50,3 +50,5 @@ add_subdirectory(golden)
 add_subdirectory(portable)
 # mightysim slurm: the scripts, and (label `slurm`) a real single-node Slurm cluster.
 add_subdirectory(slurm)
+# The module dependency rule (docs/architecture.md), checked on the sources.
+add_subdirectory(architecture)

@@ -7,8 +7,8 @@
 #include <sstream>
 #include <string_view>
 
-#include "mightysim/error.hpp"
-#include "mightysim/io.hpp"
+#include "mightysim/core/error.hpp"
+#include "mightysim/core/io.hpp"
 
 namespace mightysim {
 

@@ -7,8 +7,8 @@
 // remaining ones fill as few blocks as possible.
 #include "mightysim/evaluator.hpp"
 
+#include "mightysim/core/rng.hpp"
 #include "mightysim/fitness.hpp"
-#include "mightysim/rng.hpp"
 
 #include <Eigen/Core>
 #include <algorithm>

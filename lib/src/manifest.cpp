@@ -4,10 +4,10 @@
 
 #include <nlohmann/json.hpp>
 
-#include "mightysim/error.hpp"
-#include "mightysim/io.hpp"
+#include "mightysim/core/error.hpp"
+#include "mightysim/core/io.hpp"
+#include "mightysim/core/rng.hpp"
 #include "mightysim/parameters.hpp"
-#include "mightysim/rng.hpp"
 
 namespace mightysim {
 

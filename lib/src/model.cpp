@@ -5,7 +5,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "mightysim/error.hpp"
+#include "mightysim/core/error.hpp"
 #include "mightysim/fitness.hpp"
 
 namespace mightysim {

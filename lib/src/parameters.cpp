@@ -7,81 +7,10 @@
 #include <cmath>
 #include <sstream>
 
-#include "mightysim/error.hpp"
+#include "mightysim/core/error.hpp"
 #include "mightysim/fitness.hpp"
 
 namespace mightysim {
-
-std::string format_real(double value) {
-  return fmt::format("{:.17g}", value);
-}
-
-namespace {
-
-std::string trim(const std::string& text) {
-  const auto first = text.find_first_not_of(" \t\r\n");
-  if (first == std::string::npos) return "";
-  const auto last = text.find_last_not_of(" \t\r\n");
-  return text.substr(first, last - first + 1);
-}
-
-[[noreturn]] void bad_value(const std::string& key, const std::string& text,
-                            const std::string& reason) {
-  throw InputError(fmt::format("{} = '{}': {}", key, text, reason));
-}
-
-}  // namespace
-
-double parse_real(const std::string& key, const std::string& raw) {
-  const std::string text = trim(raw);
-  double value = 0;
-  const auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
-  if (text.empty() || ec == std::errc::invalid_argument || ptr != text.data() + text.size())
-    bad_value(key, raw, "not a number");
-  if (ec == std::errc::result_out_of_range || !std::isfinite(value))
-    bad_value(key, raw, "not a finite number");
-  return value;
-}
-
-int parse_count(const std::string& key, const std::string& raw) {
-  const std::string text = trim(raw);
-  long long value = 0;
-  const auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
-  if (text.empty() || ec == std::errc::invalid_argument || ptr != text.data() + text.size())
-    bad_value(key, raw, "not an integer");
-  if (ec == std::errc::result_out_of_range || value < -2147483647LL || value > 2147483647LL)
-    bad_value(key, raw, "integer out of range");
-  return static_cast<int>(value);
-}
-
-std::uint64_t parse_u64(const std::string& key, const std::string& raw) {
-  const std::string text = trim(raw);
-  std::uint64_t value = 0;
-  const auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
-  if (text.empty() || ec == std::errc::invalid_argument || ptr != text.data() + text.size())
-    bad_value(key, raw, "not a non-negative integer");
-  if (ec == std::errc::result_out_of_range) bad_value(key, raw, "does not fit in 64 bits");
-  return value;
-}
-
-bool parse_bool(const std::string& key, const std::string& raw) {
-  std::string text = trim(raw);
-  std::transform(text.begin(), text.end(), text.begin(),
-                 [](unsigned char c) { return std::tolower(c); });
-  if (text == "true" || text == "1" || text == "yes" || text == "on") return true;
-  if (text == "false" || text == "0" || text == "no" || text == "off") return false;
-  bad_value(key, raw, "not a boolean (true/false)");
-}
-
-std::vector<double> parse_reals(const std::string& key, const std::string& raw, std::size_t count) {
-  std::istringstream in(raw);
-  std::vector<double> values;
-  std::string token;
-  while (in >> token) values.push_back(parse_real(key, token));
-  if (values.size() != count)
-    bad_value(key, raw, fmt::format("expected {} numbers, found {}", count, values.size()));
-  return values;
-}
 
 namespace {
 
@@ -360,7 +289,7 @@ std::vector<Parameter> build_parameters() {
             c.fitness.params[name] = parse_bool(key, text) ? "true" : "false";
             break;
           case FitnessParameterKind::name:
-            c.fitness.params[name] = trim(text);
+            c.fitness.params[name] = std::string(trim(text));
             break;
         }
       };

@@ -6,7 +6,7 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "mightysim/error.hpp"
+#include "mightysim/core/error.hpp"
 
 namespace mightysim {
 

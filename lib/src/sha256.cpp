@@ -6,7 +6,7 @@
 #include <cstring>
 #include <fstream>
 
-#include "mightysim/error.hpp"
+#include "mightysim/core/error.hpp"
 
 namespace mightysim {
 

@@ -8,7 +8,7 @@
 #include <algorithm>
 #include <cctype>
 
-#include "mightysim/error.hpp"
+#include "mightysim/core/error.hpp"
 
 namespace mightysim {
 

@@ -17,9 +17,9 @@
 #include <nlohmann/json.hpp>
 #include <thread>
 
-#include "mightysim/error.hpp"
-#include "mightysim/fault.hpp"
-#include "mightysim/io.hpp"
+#include "mightysim/core/error.hpp"
+#include "mightysim/core/fault.hpp"
+#include "mightysim/core/io.hpp"
 #include "mightysim/training.hpp"
 #include "mightysim/trial_files.hpp"
 

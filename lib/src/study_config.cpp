@@ -7,33 +7,15 @@
 #include <map>
 #include <set>
 
-#include "mightysim/error.hpp"
+#include "mightysim/core/error.hpp"
+#include "mightysim/core/rng.hpp"
+#include "mightysim/core/text.hpp"
 #include "mightysim/parameters.hpp"
-#include "mightysim/rng.hpp"
 #include "mightysim/study.hpp"
 
 namespace mightysim {
 
 namespace {
-
-std::string trim(const std::string& text) {
-  const auto first = text.find_first_not_of(" \t\r\n");
-  if (first == std::string::npos) return "";
-  const auto last = text.find_last_not_of(" \t\r\n");
-  return text.substr(first, last - first + 1);
-}
-
-std::vector<std::string> split(const std::string& text, char separator) {
-  std::vector<std::string> out;
-  std::size_t start = 0;
-  while (true) {
-    const auto at = text.find(separator, start);
-    out.push_back(text.substr(start, at == std::string::npos ? std::string::npos : at - start));
-    if (at == std::string::npos) break;
-    start = at + 1;
-  }
-  return out;
-}
 
 // Names become directory names (trials/NAME, paper/NAME): keep them portable.
 void check_name(const std::string& what, const std::string& name, const std::string& source) {
@@ -57,15 +39,16 @@ std::vector<int> condition_lines(const std::string& path) {
   int number = 0;
   while (std::getline(in, line)) {
     ++number;
-    const std::string t = trim(line);
+    const std::string t(trim(line));
     if (t.empty() || t[0] == '#' || t[0] == ';') continue;
     if (t[0] == '[') {
-      section =
-          trim(t.substr(1, t.find(']') == std::string::npos ? std::string::npos : t.find(']') - 1));
+      section = std::string(trim(std::string_view(t).substr(
+          1, t.find(']') == std::string::npos ? std::string::npos : t.find(']') - 1)));
       continue;
     }
     const auto eq = t.find('=');
-    if (eq != std::string::npos && section == "study" && trim(t.substr(0, eq)) == "condition")
+    if (eq != std::string::npos && section == "study" &&
+        trim(std::string_view(t).substr(0, eq)) == "condition")
       lines.push_back(number);
   }
   return lines;
@@ -121,19 +104,19 @@ ConditionSpec parse_condition(const std::string& text, const std::string& source
   if (colon == std::string::npos) throw fail("expected 'NAME: section.key=value, ...' (no ':')");
   ConditionSpec spec;
   spec.source = source;
-  spec.name = trim(text.substr(0, colon));
+  spec.name = std::string(trim(std::string_view(text).substr(0, colon)));
   if (spec.name.empty()) throw fail("the condition has no name before ':'");
   check_name("condition name", spec.name, fmt::format("{}: study.condition", source));
-  const std::string rest = trim(text.substr(colon + 1));
+  const std::string rest(trim(std::string_view(text).substr(colon + 1)));
   if (rest.empty()) return spec;  // a condition equal to the base config
-  for (const std::string& raw_item : split(rest, ',')) {
-    const std::string item = trim(raw_item);
+  for (const std::string_view raw_item : split(rest, ',')) {
+    const std::string item(trim(raw_item));
     const auto eq = item.find('=');
     if (item.empty()) throw fail("an empty override (two commas, or a trailing comma)");
     if (eq == std::string::npos)
       throw fail(fmt::format("override '{}' is not section.key=value", item));
-    const std::string key = trim(item.substr(0, eq));
-    const std::string value = trim(item.substr(eq + 1));
+    const std::string key(trim(std::string_view(item).substr(0, eq)));
+    const std::string value(trim(std::string_view(item).substr(eq + 1)));
     const Parameter* p = find_parameter(key);
     if (!p) {
       const std::string hint = key.rfind("study.", 0) == 0
@@ -145,7 +128,7 @@ ConditionSpec parse_condition(const std::string& text, const std::string& source
     if (p->repeatable) {
       for (const auto& v : split(value, ';')) {
         if (trim(v).empty()) throw fail(fmt::format("'{}' has an empty value between ';'", key));
-        spec.overrides.emplace_back(key, trim(v));
+        spec.overrides.emplace_back(key, std::string(trim(v)));
       }
     } else {
       for (const auto& [k, v] : spec.overrides)
@@ -164,7 +147,7 @@ StudySettings build_study_settings(const po::variables_map& vm, const OptionSour
     if (values.size() > 1)
       throw InputError(fmt::format("{}: {}: given {} times (a duplicate key); give it once",
                                    sources.where(key), key, values.size()));
-    return trim(values[0]);
+    return std::string(trim(values[0]));
   };
   try {
     if (const auto v = single("study.name")) {
@@ -307,7 +290,7 @@ std::string ShardSpec::text() const {
 }
 
 ShardSpec parse_shard(const std::string& raw) {
-  const std::string text = trim(raw);
+  const std::string text(trim(raw));
   const auto slash = text.find('/');
   if (slash == std::string::npos)
     throw InputError(

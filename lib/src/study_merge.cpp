@@ -3,8 +3,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "mightysim/error.hpp"
-#include "mightysim/io.hpp"
+#include "mightysim/core/error.hpp"
+#include "mightysim/core/io.hpp"
 #include "mightysim/study.hpp"
 #include "mightysim/trial_files.hpp"
 

@@ -2,8 +2,8 @@
 
 #include <fmt/core.h>
 
+#include "mightysim/core/rng.hpp"
 #include "mightysim/pso.hpp"
-#include "mightysim/rng.hpp"
 
 namespace mightysim {
 

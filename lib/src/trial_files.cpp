@@ -2,7 +2,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "mightysim/io.hpp"
+#include "mightysim/core/io.hpp"
 
 namespace mightysim {
 

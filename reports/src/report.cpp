@@ -14,10 +14,10 @@
 #include <set>
 #include <system_error>
 
-#include "mightysim/error.hpp"
-#include "mightysim/fault.hpp"
+#include "mightysim/core/error.hpp"
+#include "mightysim/core/fault.hpp"
 #include "mightysim/reports/plot.hpp"
-#include "mightysim/results_reader.hpp"
+#include "mightysim/results/reader.hpp"
 #include "mightysim/stats/compare.hpp"
 #include "mightysim/stats/descriptive.hpp"
 #include "mightysim/stats/error.hpp"

@@ -4,10 +4,10 @@
 
 #include <numbers>
 
-#include "mightysim/error.hpp"
+#include "mightysim/core/error.hpp"
+#include "mightysim/core/rng.hpp"
 #include "mightysim/fitness.hpp"
 #include "mightysim/parameters.hpp"
-#include "mightysim/rng.hpp"
 #include "mightysim/training.hpp"
 #include "test_support.hpp"
 

@@ -4,7 +4,7 @@
 
 #include <numbers>
 
-#include "mightysim/rng.hpp"
+#include "mightysim/core/rng.hpp"
 #include "test_support.hpp"
 
 namespace mightysim {

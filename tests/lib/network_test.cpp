@@ -2,9 +2,9 @@
 
 #include <filesystem>
 
-#include "mightysim/error.hpp"
+#include "mightysim/core/error.hpp"
+#include "mightysim/core/rng.hpp"
 #include "mightysim/network.hpp"
-#include "mightysim/rng.hpp"
 
 namespace mightysim {
 namespace {

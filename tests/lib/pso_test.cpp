@@ -3,7 +3,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "mightysim/error.hpp"
+#include "mightysim/core/error.hpp"
 #include "mightysim/pso.hpp"
 
 namespace mightysim {

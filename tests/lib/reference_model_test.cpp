@@ -8,8 +8,8 @@
 #include <cmath>
 #include <numbers>
 
+#include "mightysim/core/rng.hpp"
 #include "mightysim/evaluator.hpp"
-#include "mightysim/rng.hpp"
 
 namespace mightysim {
 namespace {

@@ -9,7 +9,7 @@ foreach(name bad_inputs faults scale parsers)
   add_dependencies(reliability_${name}_tests mightysim)
 endforeach()
 target_link_libraries(reliability_parsers_tests PRIVATE mightysim::lib mightysim::results)
-target_link_libraries(reliability_faults_tests PRIVATE mightysim::fault)
+target_link_libraries(reliability_faults_tests PRIVATE mightysim::core)
 
 mightysim_add_tests(reliability_bad_inputs_tests "*" "" 600)
 mightysim_add_tests(reliability_parsers_tests "*" "" 600)

@@ -12,7 +12,7 @@
 #include <random>
 #include <set>
 
-#include "mightysim/fault.hpp"
+#include "mightysim/core/fault.hpp"
 #include "results_folder.hpp"
 
 namespace {
@@ -92,7 +92,8 @@ std::vector<ListedPoint> documented_points() {
 TEST(StudyFaults, DocsListEveryFaultPointOfTheCodeInOrder) {
   const auto listed = documented_points();
   const auto& code = mightysim::fault::points();
-  ASSERT_EQ(listed.size(), code.size()) << "docs/reliability.md and lib/src/fault.cpp disagree";
+  ASSERT_EQ(listed.size(), code.size())
+      << "docs/reliability.md and lib/core/src/fault.cpp disagree";
   for (std::size_t i = 0; i < code.size(); ++i) {
     EXPECT_EQ(listed[i].name, code[i].name) << "row " << i;
     EXPECT_EQ(listed[i].reached, code[i].reached) << code[i].name;

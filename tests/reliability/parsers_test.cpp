@@ -5,9 +5,9 @@
 #include <fstream>
 
 #include "mightysim/config_loader.hpp"
-#include "mightysim/error.hpp"
+#include "mightysim/core/error.hpp"
 #include "mightysim/network.hpp"
-#include "mightysim/results_reader.hpp"
+#include "mightysim/results/reader.hpp"
 #include "mightysim/study.hpp"
 #include "process.hpp"
 

@@ -7,10 +7,10 @@
 #include <set>
 #include <sstream>
 
-#include "mightysim/error.hpp"
+#include "mightysim/core/error.hpp"
 #include "mightysim/reports/plot.hpp"
 #include "mightysim/reports/report.hpp"
-#include "mightysim/results_reader.hpp"
+#include "mightysim/results/reader.hpp"
 #include "mightysim/stats/compare.hpp"
 #include "mightysim/stats/descriptive.hpp"
 #include "mightysim/stats/two_sample.hpp"

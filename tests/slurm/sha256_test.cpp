@@ -3,7 +3,7 @@
 
 #include <gtest/gtest.h>
 
-#include "mightysim/error.hpp"
+#include "mightysim/core/error.hpp"
 #include "support.hpp"
 
 namespace mightysim {

@@ -8,10 +8,10 @@
 #include <map>
 
 #include "mightysim/config_loader.hpp"
-#include "mightysim/error.hpp"
+#include "mightysim/core/error.hpp"
+#include "mightysim/core/rng.hpp"
 #include "mightysim/manifest.hpp"
 #include "mightysim/parameters.hpp"
-#include "mightysim/rng.hpp"
 #include "mightysim/study.hpp"
 
 namespace mightysim {

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "mightysim/core/text.hpp"  // the value parsers the table uses
 #include "mightysim/model.hpp"
 
 namespace mightysim {
@@ -28,13 +29,5 @@ const Parameter* find_parameter(const std::string& key);
 
 // Canonical key -> value text for every parameter, sorted by key (repeatable ones joined by "; ").
 std::map<std::string, std::string> canonical_values(const ModelConfig& config);
-
-// Value parsers shared by parameter tables; each names the key and the value on error.
-double parse_real(const std::string& key, const std::string& text);
-int parse_count(const std::string& key, const std::string& text);
-std::uint64_t parse_u64(const std::string& key, const std::string& text);
-bool parse_bool(const std::string& key, const std::string& text);
-std::vector<double> parse_reals(const std::string& key, const std::string& text, std::size_t count);
-std::string format_real(double value);  // %.17g
 
 }  // namespace mightysim

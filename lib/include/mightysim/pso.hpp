@@ -7,8 +7,8 @@
 #include <span>
 #include <vector>
 
+#include "mightysim/core/rng.hpp"
 #include "mightysim/model.hpp"
-#include "mightysim/rng.hpp"
 
 namespace mightysim {
 

@@ -8,7 +8,7 @@
 namespace mightysim {
 
 // The files of a complete trial, in the order they are written (summary.json last: its presence
-// marks the trial complete), with each one's fault injection point (mightysim/fault.hpp).
+// marks the trial complete), with each one's fault injection point (mightysim/core/fault.hpp).
 struct TrialFile {
   const char* name;
   const char* fault_point;

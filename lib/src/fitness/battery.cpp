@@ -4,7 +4,7 @@
 // fitness = cells counted + survival_weight * steps survived.
 #include <fmt/core.h>
 
-#include "mightysim/error.hpp"
+#include "mightysim/core/error.hpp"
 #include "mightysim/fitness.hpp"
 
 namespace mightysim {

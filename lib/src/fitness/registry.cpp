@@ -1,6 +1,6 @@
 #include <fmt/core.h>
 
-#include "mightysim/error.hpp"
+#include "mightysim/core/error.hpp"
 #include "mightysim/fitness.hpp"
 #include "mightysim/parameters.hpp"
 

@@ -6,7 +6,7 @@
 #include <algorithm>
 #include <vector>
 
-#include "mightysim/error.hpp"
+#include "mightysim/core/error.hpp"
 #include "mightysim/fitness.hpp"
 
 namespace mightysim {

@@ -7,7 +7,7 @@
 #include <string_view>
 #include <vector>
 
-#include "mightysim/results_reader.hpp"
+#include "mightysim/results/reader.hpp"
 
 namespace mightysim::reports::plot {
 

@@ -1,4 +1,4 @@
-#include "mightysim/io.hpp"
+#include "mightysim/core/io.hpp"
 
 #include <fcntl.h>
 #include <fmt/core.h>
@@ -9,8 +9,8 @@
 #include <fstream>
 #include <sstream>
 
-#include "mightysim/error.hpp"
-#include "mightysim/fault.hpp"
+#include "mightysim/core/error.hpp"
+#include "mightysim/core/fault.hpp"
 
 namespace mightysim {
 

@@ -1,4 +1,4 @@
-#include "mightysim/results_reader.hpp"
+#include "mightysim/results/reader.hpp"
 
 #include <fmt/core.h>
 
@@ -10,7 +10,8 @@
 #include <string_view>
 #include <variant>
 
-#include "mightysim/error.hpp"
+#include "mightysim/core/error.hpp"
+#include "mightysim/core/text.hpp"
 
 namespace mightysim::results {
 
@@ -18,13 +19,6 @@ namespace {
 
 using Json = nlohmann::json;
 namespace fs = std::filesystem;
-
-std::string_view trim(std::string_view s) {
-  while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) s.remove_prefix(1);
-  while (!s.empty() && (s.back() == ' ' || s.back() == '\t' || s.back() == '\r'))
-    s.remove_suffix(1);
-  return s;
-}
 
 std::optional<double> to_double(std::string_view s) {
   s = trim(s);
@@ -34,19 +28,6 @@ std::optional<double> to_double(std::string_view s) {
   if (ec != std::errc() || end != s.data() + s.size() || s.empty() || !std::isfinite(v))
     return std::nullopt;
   return v;
-}
-
-std::vector<std::string_view> split(std::string_view s, char sep) {
-  std::vector<std::string_view> out;
-  std::size_t pos = 0;
-  while (true) {
-    const std::size_t next = s.find(sep, pos);
-    out.push_back(
-        s.substr(pos, next == std::string_view::npos ? std::string_view::npos : next - pos));
-    if (next == std::string_view::npos) break;
-    pos = next + 1;
-  }
-  return out;
 }
 
 std::vector<double> reals(const std::string& key, std::string_view text, std::size_t count) {

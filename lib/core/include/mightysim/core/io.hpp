@@ -12,7 +12,7 @@ std::string read_file(const std::filesystem::path& path);
 // so a reader never sees a half-written file. Throws std::runtime_error (with the path and the
 // system's reason) when any step fails; the temporary file is removed then. A results-folder
 // file names its fault injection point: FAULT_POINT.tmp is reached once the temporary file is
-// flushed, FAULT_POINT.renamed once it replaced `path` (mightysim/fault.hpp).
+// flushed, FAULT_POINT.renamed once it replaced `path` (mightysim/core/fault.hpp).
 void write_file_atomically(const std::filesystem::path& path, const std::string& content,
                            std::string_view fault_point = {});
 

@@ -1,4 +1,4 @@
-#include "mightysim/fault.hpp"
+#include "mightysim/core/fault.hpp"
 
 #include <fmt/core.h>
 #include <signal.h>
@@ -15,7 +15,7 @@
 #include <string>
 #include <thread>
 
-#include "mightysim/error.hpp"
+#include "mightysim/core/error.hpp"
 
 namespace mightysim::fault {
 

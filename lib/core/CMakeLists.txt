@@ -1,0 +1,10 @@
+# core: the error type, the random engine, the one atomic writer, the fault injection points and
+# the one text grammar (trim, split, number parse and format). Uses std and fmt only.
+add_library(mightysim_core
+  src/fault.cpp
+  src/io.cpp
+  src/text.cpp
+)
+add_library(mightysim::core ALIAS mightysim_core)
+target_include_directories(mightysim_core PUBLIC include)
+target_link_libraries(mightysim_core PRIVATE fmt::fmt)
