@@ -5,7 +5,7 @@
 #include "cli_common.hpp"
 #include "mightysim/core/error.hpp"
 #include "mightysim/core/io.hpp"
-#include "mightysim/evaluator.hpp"
+#include "mightysim/sim/evaluator.hpp"
 #include "mightysim/training.hpp"
 
 namespace mightysim::cli {

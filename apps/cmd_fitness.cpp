@@ -3,7 +3,7 @@
 #include "commands.hpp"
 #include "mightysim/config_loader.hpp"
 #include "mightysim/core/error.hpp"
-#include "mightysim/fitness.hpp"
+#include "mightysim/fitness/fitness.hpp"
 
 namespace mightysim::cli {
 

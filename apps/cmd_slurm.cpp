@@ -13,7 +13,7 @@
 #include "cli_common.hpp"
 #include "mightysim/core/error.hpp"
 #include "mightysim/core/io.hpp"
-#include "mightysim/sha256.hpp"
+#include "mightysim/core/sha256.hpp"
 #include "mightysim/slurm.hpp"
 #include "mightysim/study.hpp"
 

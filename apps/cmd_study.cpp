@@ -10,8 +10,8 @@
 #include <sstream>
 
 #include "cli_common.hpp"
+#include "mightysim/config/parameters.hpp"
 #include "mightysim/core/error.hpp"
-#include "mightysim/parameters.hpp"
 #include "mightysim/reports/report.hpp"
 #include "mightysim/study.hpp"
 

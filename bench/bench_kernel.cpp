@@ -17,7 +17,7 @@
 #include <vector>
 
 #include "mightysim/core/rng.hpp"
-#include "mightysim/evaluator.hpp"
+#include "mightysim/sim/evaluator.hpp"
 
 namespace {
 

@@ -9,10 +9,10 @@
 #include <string_view>
 
 #include "fuzz_common.hpp"
+#include "mightysim/config/parameters.hpp"
 #include "mightysim/config_loader.hpp"
 #include "mightysim/core/error.hpp"
 #include "mightysim/manifest.hpp"
-#include "mightysim/parameters.hpp"
 #include "mightysim/study.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

@@ -6,7 +6,7 @@
 #include <string_view>
 
 #include "mightysim/core/error.hpp"
-#include "mightysim/network.hpp"
+#include "mightysim/nn/network.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using namespace mightysim;

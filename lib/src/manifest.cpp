@@ -4,10 +4,10 @@
 
 #include <nlohmann/json.hpp>
 
+#include "mightysim/config/parameters.hpp"
 #include "mightysim/core/error.hpp"
 #include "mightysim/core/io.hpp"
 #include "mightysim/core/rng.hpp"
-#include "mightysim/parameters.hpp"
 
 namespace mightysim {
 

@@ -7,10 +7,10 @@
 #include <map>
 #include <set>
 
+#include "mightysim/config/parameters.hpp"
 #include "mightysim/core/error.hpp"
 #include "mightysim/core/rng.hpp"
 #include "mightysim/core/text.hpp"
-#include "mightysim/parameters.hpp"
 #include "mightysim/study.hpp"
 
 namespace mightysim {

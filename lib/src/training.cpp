@@ -3,7 +3,7 @@
 #include <fmt/core.h>
 
 #include "mightysim/core/rng.hpp"
-#include "mightysim/pso.hpp"
+#include "mightysim/pso/pso.hpp"
 
 namespace mightysim {
 

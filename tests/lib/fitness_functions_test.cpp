@@ -4,10 +4,10 @@
 
 #include <numbers>
 
+#include "mightysim/config/parameters.hpp"
 #include "mightysim/core/error.hpp"
 #include "mightysim/core/rng.hpp"
-#include "mightysim/fitness.hpp"
-#include "mightysim/parameters.hpp"
+#include "mightysim/fitness/fitness.hpp"
 #include "mightysim/training.hpp"
 #include "test_support.hpp"
 
@@ -136,7 +136,7 @@ TEST(Battery, RecoveredCellsCountAfreshAfterARechargeToFull) {
   set(c, "fitness.recover_cells", "true");
   set(c, "fitness.drain_per_step", "0.1");
   set(c, "fitness.recharge_per_step", "0.3");
-  BatteryTask task(c);
+  BatteryTask task(c.fitness);
   task.resize(1);
   task.start(0);
   CountingCells cells;
@@ -153,7 +153,7 @@ TEST(Battery, RecoveredCellsCountAfreshAfterARechargeToFull) {
   EXPECT_EQ(task.result(0).cells, 10);
   // Without the option, no recovery.
   set(c, "fitness.recover_cells", "false");
-  BatteryTask plain(c);
+  BatteryTask plain(c.fitness);
   plain.resize(1);
   plain.start(0);
   CountingCells other;
@@ -258,29 +258,30 @@ TEST(Robust, BadParametersAreRefused) {
 TEST(Robust, StartBoxFreeShareAndTheBoxesThatAreRefused) {
   ModelConfig c = robust_config();
   c.world.start = {19, 19, 0};
-  EXPECT_DOUBLE_EQ(robust_start_box_free_share(c), 1.0);
+  EXPECT_DOUBLE_EQ(robust_start_box_free_share(c.fitness, c.fitness_context()), 1.0);
   c.world.obstacles = {{0, 0, 18.5, 18.5}};  // covers the box
-  EXPECT_DOUBLE_EQ(robust_start_box_free_share(c), 0.0);
+  EXPECT_DOUBLE_EQ(robust_start_box_free_share(c.fitness, c.fitness_context()), 0.0);
   EXPECT_THROW(c.validate(), InputError);
   c.world.obstacles = {{0, 0, 17.9, 20}};  // free: 0.1 x 16 = 1.6 of 256
-  EXPECT_NEAR(robust_start_box_free_share(c), 1.6 / 256, 1e-12);
+  EXPECT_NEAR(robust_start_box_free_share(c.fitness, c.fitness_context()), 1.6 / 256, 1e-12);
   EXPECT_THROW(c.validate(), InputError);
   c.world.obstacles = {{0, 0, 15.44, 20}};  // free: 2.56 x 16 = 40.96 of 256, 16%
-  EXPECT_NEAR(robust_start_box_free_share(c), 0.16, 1e-12);
+  EXPECT_NEAR(robust_start_box_free_share(c.fitness, c.fitness_context()), 0.16, 1e-12);
   EXPECT_NO_THROW(c.validate());
   // Two overlapping obstacles: [2,10]^2 (64) and [5,12]^2 (49) share [5,10]^2 (25): 88 covered.
   c.world.obstacles = {{0, 0, 10, 10}, {5, 5, 12, 12}};
-  EXPECT_NEAR(robust_start_box_free_share(c), (256.0 - 88.0) / 256, 1e-12);
+  EXPECT_NEAR(robust_start_box_free_share(c.fitness, c.fitness_context()), (256.0 - 88.0) / 256,
+              1e-12);
   // A point box: free unless an obstacle holds the point; without random starts no check.
   set(c, "fitness.start_low", "11");
   set(c, "fitness.start_high", "11");
-  EXPECT_DOUBLE_EQ(robust_start_box_free_share(c), 0.0);
+  EXPECT_DOUBLE_EQ(robust_start_box_free_share(c.fitness, c.fitness_context()), 0.0);
   EXPECT_THROW(c.validate(), InputError);
   set(c, "fitness.random_start", "false");
   EXPECT_NO_THROW(c.validate());
   set(c, "fitness.start_low", "13");
   set(c, "fitness.start_high", "13");
-  EXPECT_DOUBLE_EQ(robust_start_box_free_share(c), 1.0);
+  EXPECT_DOUBLE_EQ(robust_start_box_free_share(c.fitness, c.fitness_context()), 1.0);
 }
 
 }  // namespace

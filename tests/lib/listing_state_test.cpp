@@ -5,9 +5,9 @@
 #include <cmath>
 #include <numbers>
 
+#include "mightysim/config/parameters.hpp"
 #include "mightysim/core/rng.hpp"
-#include "mightysim/evaluator.hpp"
-#include "mightysim/parameters.hpp"
+#include "mightysim/sim/evaluator.hpp"
 #include "mightysim/training.hpp"
 
 namespace mightysim {

@@ -4,7 +4,7 @@
 
 #include "mightysim/core/error.hpp"
 #include "mightysim/core/rng.hpp"
-#include "mightysim/network.hpp"
+#include "mightysim/nn/network.hpp"
 
 namespace mightysim {
 namespace {

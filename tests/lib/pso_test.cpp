@@ -4,7 +4,7 @@
 #include <numbers>
 
 #include "mightysim/core/error.hpp"
-#include "mightysim/pso.hpp"
+#include "mightysim/pso/pso.hpp"
 
 namespace mightysim {
 namespace {

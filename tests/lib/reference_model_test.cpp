@@ -9,7 +9,7 @@
 #include <numbers>
 
 #include "mightysim/core/rng.hpp"
-#include "mightysim/evaluator.hpp"
+#include "mightysim/sim/evaluator.hpp"
 
 namespace mightysim {
 namespace {

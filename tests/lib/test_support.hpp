@@ -2,9 +2,9 @@
 // Scripted controllers for engine tests.
 #include <vector>
 
-#include "mightysim/evaluator.hpp"
-#include "mightysim/model.hpp"
-#include "mightysim/network.hpp"
+#include "mightysim/config/model.hpp"
+#include "mightysim/nn/network.hpp"
+#include "mightysim/sim/evaluator.hpp"
 
 namespace mightysim::testing {
 

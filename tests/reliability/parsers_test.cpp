@@ -6,7 +6,7 @@
 
 #include "mightysim/config_loader.hpp"
 #include "mightysim/core/error.hpp"
-#include "mightysim/network.hpp"
+#include "mightysim/nn/network.hpp"
 #include "mightysim/results/reader.hpp"
 #include "mightysim/study.hpp"
 #include "process.hpp"

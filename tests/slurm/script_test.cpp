@@ -5,7 +5,7 @@
 
 #include <fstream>
 
-#include "mightysim/sha256.hpp"
+#include "mightysim/core/sha256.hpp"
 #include "mightysim/slurm.hpp"
 #include "support.hpp"
 

@@ -1,5 +1,5 @@
 // SHA-256 against the FIPS 180-2 example vectors and coreutils' sha256sum.
-#include "mightysim/sha256.hpp"
+#include "mightysim/core/sha256.hpp"
 
 #include <gtest/gtest.h>
 

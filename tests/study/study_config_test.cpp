@@ -7,11 +7,11 @@
 #include <fstream>
 #include <map>
 
+#include "mightysim/config/parameters.hpp"
 #include "mightysim/config_loader.hpp"
 #include "mightysim/core/error.hpp"
 #include "mightysim/core/rng.hpp"
 #include "mightysim/manifest.hpp"
-#include "mightysim/parameters.hpp"
 #include "mightysim/study.hpp"
 
 namespace mightysim {

@@ -43,6 +43,10 @@ std::vector<std::string_view> split(std::string_view text, char separator) {
   return out;
 }
 
+void require(bool ok, std::string_view key, double value, std::string_view rule) {
+  if (!ok) throw InputError(fmt::format("{} = {}: {}", key, value, rule));
+}
+
 std::string format_real(double value) {
   return fmt::format("{:.17g}", value);
 }

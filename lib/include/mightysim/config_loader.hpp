@@ -6,8 +6,8 @@
 #include <set>
 #include <string>
 
-#include "mightysim/model.hpp"
-#include "mightysim/parameters.hpp"
+#include "mightysim/config/model.hpp"
+#include "mightysim/config/parameters.hpp"
 
 namespace mightysim {
 

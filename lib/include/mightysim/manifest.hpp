@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "mightysim/model.hpp"
+#include "mightysim/config/model.hpp"
 
 namespace mightysim {
 

@@ -12,9 +12,9 @@
 #include <utility>
 #include <vector>
 
+#include "mightysim/config/model.hpp"
 #include "mightysim/config_loader.hpp"
 #include "mightysim/manifest.hpp"
-#include "mightysim/model.hpp"
 
 namespace mightysim {
 

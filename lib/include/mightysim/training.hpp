@@ -8,9 +8,9 @@
 #include <string>
 #include <vector>
 
-#include "mightysim/evaluator.hpp"
-#include "mightysim/model.hpp"
-#include "mightysim/network.hpp"
+#include "mightysim/config/model.hpp"
+#include "mightysim/nn/network.hpp"
+#include "mightysim/sim/evaluator.hpp"
 
 namespace mightysim {
 

@@ -2,7 +2,7 @@
 #include <filesystem>
 #include <string>
 
-#include "mightysim/model.hpp"
+#include "mightysim/config/model.hpp"
 #include "mightysim/training.hpp"
 
 namespace mightysim {

@@ -24,6 +24,10 @@ bool parse_bool(const std::string& key, const std::string& text);  // true/false
 // Exactly `count` blank-separated reals.
 std::vector<double> parse_reals(const std::string& key, const std::string& text, std::size_t count);
 
+// A config range rule: throws InputError "KEY = VALUE: RULE" unless `ok` (the one message form
+// of every config's validate()).
+void require(bool ok, std::string_view key, double value, std::string_view rule);
+
 // %.17g: the canonical text of a real; round-trips exactly.
 std::string format_real(double value);
 

@@ -1,0 +1,7 @@
+# config: ModelConfig, the aggregate of the modules' configs, and the one parameter table (INI
+# keys, options, overrides, canonical text, --help). Uses world, nn, pso, fitness and core.
+add_library(mightysim_config src/model.cpp src/parameters.cpp)
+add_library(mightysim::config ALIAS mightysim_config)
+target_include_directories(mightysim_config PUBLIC include)
+target_link_libraries(mightysim_config PUBLIC mightysim::world mightysim::nn mightysim::pso
+                                              mightysim::fitness mightysim::core PRIVATE fmt::fmt)

@@ -1,0 +1,881 @@
+// The lockstep kernel. One robot step depends on the previous one, so a single robot is
+// latency-bound; the particles of a generation are independent chains, so the kernel steps
+// kLanes of them at once in SIMD lanes (Eigen fixed-size arrays, weights stored
+// [input][hidden][lane]). Every operation is element-wise, so a lane's arithmetic does not depend
+// on the lane it sits in or on its neighbours: a network evaluated alone gives bit-identical
+// results to the same network in a batch. Finished lanes are compacted away so that the
+// remaining ones fill as few blocks as possible.
+#include "mightysim/sim/evaluator.hpp"
+
+#include "coverage.hpp"
+#include "lanes.hpp"
+#include "mightysim/core/rng.hpp"
+#include "mightysim/fitness/fitness.hpp"
+
+#include <Eigen/Core>
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <numbers>
+#include <optional>
+#include <stdexcept>
+#include <variant>
+
+namespace mightysim {
+
+namespace detail {
+
+// Input slots of the network (NetworkShape order).
+enum Input : int { kBattery = 0, kDx, kDy, kLeftWhisker, kRightWhisker, kIr, kFirstDelaySlot };
+
+// The noise of one robust episode as a function of the step: every lane that runs the episode
+// reads the same numbers at the same step, which makes them common random numbers.
+struct NoiseTable {
+  std::vector<double> dx, dy, motor_left, motor_right;
+  std::vector<std::uint8_t> flip_left, flip_right;
+  int length() const { return static_cast<int>(dx.size()); }
+};
+
+// How one evaluation starts: its pose and, for robust episodes, its noise.
+struct EpisodeSetup {
+  Pose start;
+  const NoiseTable* noise = nullptr;
+  const double* carried_inputs = nullptr;  // fitness.state = carried: inputs dx .. IR to start from
+  double carried_charged = 0;
+  const double* buffer = nullptr;  // network.buffer = persistent: the delay slots
+};
+
+// What a lane's last move says about its next ones (see detect_repeats).
+enum Repeat : std::uint8_t { kChanging = 0, kFixedPoint = 1, kSpinInFreeSpace = 2 };
+
+struct KernelState {
+  // Model constants.
+  ModelConfig config;
+  NetworkShape shape;
+  int inputs = 0, hidden = 0;
+  double cos_whisker = 1, sin_whisker = 0;
+  double whisker_reach = 0;  // bound on a whisker point's distance from the centre
+
+  // Lane storage; slot s lives in block s / kLanes, lane s % kLanes.
+  int blocks = 0;
+  std::vector<Lane> in;                           // [block][input]
+  std::vector<Lane> prev_in;                      // [block][input] the inputs of the last step
+  std::vector<Lane> w_ih;                         // [block][input][hidden]
+  std::vector<Lane> w_ho;                         // [block][hidden][output]
+  std::vector<Lane> x, y, heading, cos_h, sin_h;  // [block]
+  std::vector<Lane> charged;                      // [block] 1 where the charger test holds, else 0
+  std::vector<Lane> mark_x, mark_y;               // [block] the point a move marks cells at
+  std::vector<Lane> turn;                         // [block] the last step's heading change
+  std::vector<Lane> hidden_act;                   // scratch, [hidden]
+
+  // Per-slot scalar state.
+  std::vector<int> particle;             // which result this slot writes
+  std::vector<const NoiseTable*> noise;  // robust episodes only
+  std::vector<int> tick;                 // moves made in this evaluation
+  std::vector<std::uint8_t> repeat;      // [slot] Repeat of the last move
+  CoverageMap cells;
+  EpisodeTask task;  // the fitness function's bookkeeping
+  // The state each row ended in (all inputs, heading, charger flag), for carried evaluations.
+  std::vector<double> end_inputs, end_heading, end_charged;
+  bool noisy = false;  // some slot of this run has a noise table
+  int live = kLanes;   // lanes of the block being stepped that are in use
+  // Skip the exact repeats of a lane's last move (off while recording a path or with noise).
+  bool skip_repeats = true;
+
+  // The robust wrapper's protocol (fitness.function = robust).
+  std::optional<RobustProtocol> robust;
+  int max_moves = 0;
+
+  KernelState(const ModelConfig& model, FitnessPlan plan)
+      : config(model),
+        shape(NetworkShape::from(model.network)),
+        cells(model.world),
+        task(std::move(plan.task)),
+        robust(plan.robust) {
+    inputs = shape.inputs();
+    hidden = shape.hidden;
+    cos_whisker = std::cos(model.robot.whisker_angle);
+    sin_whisker = std::sin(model.robot.whisker_angle);
+    whisker_reach = model.robot.whisker_length * (1 + 1e-9) +
+                    1e-9 * (1 + model.world.width + model.world.height);
+    hidden_act.resize(hidden);
+    max_moves = std::visit([](const auto& t) { return t.max_moves(); }, task);
+  }
+  explicit KernelState(const ModelConfig& model)
+      : KernelState(model, fitness_plan(model.fitness, model.fitness_context())) {}
+
+  // Episode k of the episodes keyed `key`: a start pose and the noise of every step, drawn from
+  // xoshiro256** seeded with splitmix64(key ^ splitmix64(k + 1)). Draw order: the start x, y
+  // (redrawn while inside an obstacle) and heading, then per step dx, dy noise, the two flip
+  // tests and the two motor noises. Gaussians by Box-Muller: sqrt(-2 ln(1 - u1)) cos(2 pi u2).
+  void draw_episode(std::uint64_t key, int k, EpisodeSetup& setup, NoiseTable& table) const {
+    Rng rng(splitmix64(key ^ splitmix64(static_cast<std::uint64_t>(k) + 1)));
+    const auto gauss = [&rng](double sd) {
+      const double u1 = 1.0 - rng.uniform01(), u2 = rng.uniform01();
+      return sd * std::sqrt(-2.0 * std::log(u1)) * std::cos(kTwoPi * u2);
+    };
+    setup.start = config.world.start;
+    if (robust->random_start) {
+      for (int attempt = 0;; ++attempt) {
+        setup.start.x = rng.uniform(robust->start_low, robust->start_high);
+        setup.start.y = rng.uniform(robust->start_low, robust->start_high);
+        bool blocked = false;
+        for (const Rect& o : config.world.obstacles)
+          blocked = blocked || o.contains(setup.start.x, setup.start.y);
+        if (!blocked) break;
+        if (attempt > 10000)  // validate() refuses a box less than 1% free of obstacles
+          throw std::logic_error("robust: 10000 start poses in a row inside obstacles");
+      }
+      setup.start.heading = rng.uniform(0.0, kTwoPi);
+    }
+    const std::size_t n = static_cast<std::size_t>(max_moves);
+    for (auto* v : {&table.dx, &table.dy, &table.motor_left, &table.motor_right}) v->resize(n);
+    table.flip_left.resize(n);
+    table.flip_right.resize(n);
+    for (std::size_t t = 0; t < n; ++t) {
+      table.dx[t] = gauss(robust->sensor_sd);
+      table.dy[t] = gauss(robust->sensor_sd);
+      table.flip_left[t] = rng.uniform01() < robust->flip_p;
+      table.flip_right[t] = rng.uniform01() < robust->flip_p;
+      table.motor_left[t] = gauss(robust->motor_sd);
+      table.motor_right[t] = gauss(robust->motor_sd);
+    }
+    setup.noise = &table;
+  }
+
+  // K episodes per row; rows sharing a key share episodes (common random numbers). Fitness and
+  // components are means over the episodes; cells, bonuses and steps are totals.
+  template <bool kRecord>
+  void run_robust(std::span<const double> positions, std::span<EpisodeResult> results,
+                  std::vector<PathPoint>* path, std::span<const std::uint64_t> keys) {
+    const std::size_t count = results.size();
+    std::vector<std::uint64_t> distinct;
+    for (std::size_t p = 0; p < count; ++p) {
+      const std::uint64_t key = keys.empty() ? 0 : keys[p];
+      if (std::find(distinct.begin(), distinct.end(), key) == distinct.end())
+        distinct.push_back(key);
+    }
+    std::vector<EpisodeResult> sum(count), one(count);
+    std::vector<NoiseTable> tables(distinct.size());
+    std::vector<EpisodeSetup> by_key(distinct.size()), setups(count);
+    const int episodes = robust->episodes;
+    for (int k = 0; k < episodes; ++k) {
+      for (std::size_t d = 0; d < distinct.size(); ++d)
+        draw_episode(distinct[d], k, by_key[d], tables[d]);
+      for (std::size_t p = 0; p < count; ++p) {
+        const std::uint64_t key = keys.empty() ? 0 : keys[p];
+        setups[p] = by_key[std::find(distinct.begin(), distinct.end(), key) - distinct.begin()];
+      }
+      if (kRecord && k == 0)
+        run<true>(positions, one, path, setups);
+      else
+        run<false>(positions, one, nullptr, setups);
+      for (std::size_t p = 0; p < count; ++p) {
+        EpisodeResult& s = sum[p];
+        const EpisodeResult& r = one[p];
+        s.fitness += r.fitness;
+        s.coverage += r.coverage;
+        s.charge += r.charge;
+        s.cells += r.cells;
+        s.coverage_bonus += r.coverage_bonus;
+        s.charge_bonus += r.charge_bonus;
+        s.steps_coverage += r.steps_coverage;
+        s.steps_charge += r.steps_charge;
+      }
+    }
+    for (std::size_t p = 0; p < count; ++p) {
+      results[p] = sum[p];
+      results[p].fitness /= episodes;
+      results[p].coverage /= episodes;
+      results[p].charge /= episodes;
+    }
+  }
+
+  void reserve(int count) {
+    blocks = (count + kLanes - 1) / kLanes;
+    in.assign(static_cast<std::size_t>(blocks) * inputs, Lane::Zero());
+    prev_in.assign(static_cast<std::size_t>(blocks) * inputs, Lane::Zero());
+    w_ih.assign(static_cast<std::size_t>(blocks) * inputs * hidden, Lane::Zero());
+    w_ho.assign(static_cast<std::size_t>(blocks) * hidden * NetworkShape::kOutputs, Lane::Zero());
+    for (auto* v : {&x, &y, &heading, &cos_h, &sin_h, &charged, &mark_x, &mark_y, &turn})
+      v->assign(blocks, Lane::Zero());
+    const std::size_t slots = static_cast<std::size_t>(blocks) * kLanes;
+    particle.assign(slots, -1);
+    noise.assign(slots, nullptr);
+    tick.assign(slots, 0);
+    repeat.assign(slots, kChanging);
+    cells.resize(slots);
+    std::visit([&](auto& t) { t.resize(static_cast<int>(slots)); }, task);
+  }
+
+  // Loads a network into a slot and resets everything an evaluation starts from.
+  void load(int slot, int which, std::span<const double> weights, const EpisodeSetup& setup) {
+    const int b = slot / kLanes, k = slot % kLanes;
+    const int n_ih = inputs * hidden;
+    for (int j = 0; j < n_ih; ++j) w_ih[static_cast<std::size_t>(b) * n_ih + j][k] = weights[j];
+    const int n_ho = hidden * NetworkShape::kOutputs;
+    for (int j = 0; j < n_ho; ++j)
+      w_ho[static_cast<std::size_t>(b) * n_ho + j][k] = weights[n_ih + j];
+    Lane* lane_in = &in[static_cast<std::size_t>(b) * inputs];
+    for (int i = 0; i < inputs; ++i) lane_in[i][k] = 0;  // delay lines start at 0
+    if (shape.bias) lane_in[inputs - 1][k] = 1;
+    if (setup.buffer)
+      for (int d = 0; d < shape.delay * NetworkShape::kOutputs; ++d)
+        lane_in[kFirstDelaySlot + d][k] = setup.buffer[d];
+    x[b][k] = setup.start.x;
+    y[b][k] = setup.start.y;
+    heading[b][k] = setup.start.heading;
+    particle[slot] = which;
+    noise[slot] = setup.noise;
+    tick[slot] = 0;
+    repeat[slot] = kChanging;
+    std::visit(
+        [&](auto& t) {
+          t.start(slot);
+          lane_in[kBattery][k] = t.battery_input(slot);
+        },
+        task);
+    cells.clear(slot);
+  }
+
+  // An angle brought back into [0, 2 pi) by the configured rule.
+  double wrap_angle(double a) const {
+    const double two_pi = 2 * config.robot.pi;
+    if (config.robot.heading_wrap == HeadingWrap::reflect) {
+      if (a < 0) a = two_pi - a;  // the listing's reflection
+      if (a > two_pi) a -= two_pi;
+      return a;
+    }
+    a -= two_pi * std::floor(a / two_pi);
+    return a >= two_pi ? a - two_pi : a;
+  }
+
+  // Sensors before the first step: computed at the start pose, or all off (listing).
+  void initial_sensors(int b) {
+    heading_vector(b);
+    if (config.robot.initial_sensors == InitialSensors::computed) {
+      const double* px = x[b].data();
+      const double* py = y[b].data();
+      for (int k = 0; k < kLanes; ++k) {
+        charged[b][k] = config.world.charger.contains(px[k], py[k]) ? 1.0 : 0.0;
+        if (config.world.charger_test == ChargerTest::region)
+          for (const Rect& o : config.world.obstacles)
+            if (o.contains(px[k], py[k])) charged[b][k] = 0.0;
+      }
+      sense(b);
+      return;
+    }
+    Lane* lane_in = &in[static_cast<std::size_t>(b) * inputs];
+    lane_in[kLeftWhisker] = Lane::Constant(-1);
+    lane_in[kRightWhisker] = Lane::Constant(-1);
+    charged[b] = Lane::Zero();
+    lane_in[kIr] = Lane::Constant(config.network.ir_input == IrInput::zero ? 0.0 : -1.0);
+  }
+
+  // cos and sin of the block's headings.
+  void heading_vector(int b) {
+    if (config.numerics.math == MathMode::vector) {
+      sincos_vector(heading[b], sin_h[b], cos_h[b]);
+      return;
+    }
+    for (int k = 0; k < live; ++k) {
+      cos_h[b][k] = std::cos(heading[b][k]);
+      sin_h[b][k] = std::sin(heading[b][k]);
+    }
+  }
+
+  // Whiskers and IR input of a block at its current pose (heading vector and charger flag
+  // already computed).
+  void sense(int b) {
+    const double* c = cos_h[b].data();
+    const double* s = sin_h[b].data();
+    const double* px = x[b].data();
+    const double* py = y[b].data();
+    const double length = config.robot.whisker_length;
+    Lane* lane_in = &in[static_cast<std::size_t>(b) * inputs];
+    double left_x[kLanes], left_y[kLanes], right_x[kLanes], right_y[kLanes];
+    if (config.robot.whiskers == WhiskerSides::text) {
+      // The robot's own left is counter-clockwise: heading + angle, one rotation of the heading.
+      for (int k = 0; k < kLanes; ++k) {
+        left_x[k] = px[k] + length * (c[k] * cos_whisker - s[k] * sin_whisker);
+        left_y[k] = py[k] + length * (s[k] * cos_whisker + c[k] * sin_whisker);
+        right_x[k] = px[k] + length * (c[k] * cos_whisker + s[k] * sin_whisker);
+        right_y[k] = py[k] + length * (s[k] * cos_whisker - c[k] * sin_whisker);
+      }
+    } else {
+      // Listing: the fourth input ("lsw") looks at heading - angle, the fifth at heading +
+      // angle, each angle wrapped by the heading rule and taken through cos and sin itself.
+      const double angle = config.robot.whisker_angle;
+      for (int k = 0; k < kLanes; ++k) {
+        if (k >= live) {  // stale lanes of a part-filled block: no libm calls
+          left_x[k] = right_x[k] = px[k];
+          left_y[k] = right_y[k] = py[k];
+          continue;
+        }
+        const double first = wrap_angle(heading[b][k] - angle);
+        const double second = wrap_angle(heading[b][k] + angle);
+        left_x[k] = px[k] + length * cosine(first);
+        left_y[k] = py[k] + length * sine(first);
+        right_x[k] = px[k] + length * cosine(second);
+        right_y[k] = py[k] + length * sine(second);
+      }
+    }
+    touching(left_x, left_y, lane_in[kLeftWhisker].data());
+    touching(right_x, right_y, lane_in[kRightWhisker].data());
+    double* ir = lane_in[kIr].data();
+    const double* flag = charged[b].data();
+    if (config.network.ir_input == IrInput::zero) {
+      for (int k = 0; k < kLanes; ++k) ir[k] = 0.0;
+    } else {
+      for (int k = 0; k < kLanes; ++k) ir[k] = flag[k] > 0.0 ? 1.0 : -1.0;
+    }
+  }
+
+  double cosine(double a) const {
+    if (config.numerics.math == MathMode::libm) return std::cos(a);
+    Lane v = Lane::Constant(a), sn, cs;
+    sincos_vector(v, sn, cs);
+    return cs[0];
+  }
+  double sine(double a) const {
+    if (config.numerics.math == MathMode::libm) return std::sin(a);
+    Lane v = Lane::Constant(a), sn, cs;
+    sincos_vector(v, sn, cs);
+    return sn[0];
+  }
+
+  // +1 where a whisker point is outside the world (strictly) or inside an obstacle (closed).
+  void touching(const double* px, const double* py, double* out) const {
+    // Locals, so the compiler knows no store in the loops changes them and vectorises.
+    const double width = config.world.width, height = config.world.height;
+    double hit[kLanes];
+    for (int k = 0; k < kLanes; ++k)
+      hit[k] = (px[k] < 0.0 || px[k] > width || py[k] < 0.0 || py[k] > height) ? 1.0 : -1.0;
+    for (const Rect& o : config.world.obstacles) {
+      const double x0 = o.x0, x1 = o.x1, y0 = o.y0, y1 = o.y1;
+      for (int k = 0; k < kLanes; ++k)
+        hit[k] = (px[k] >= x0 && px[k] <= x1 && py[k] >= y0 && py[k] <= y1) ? 1.0 : hit[k];
+    }
+    for (int k = 0; k < kLanes; ++k) out[k] = hit[k];
+  }
+
+  // The input sums of hidden units h .. h + kUnits - 1 of a block, each in input order, kept in
+  // registers while the inputs stream past (7 units: the paper's 14 in two passes).
+  template <MathMode kMath, int kUnits>
+  void hidden_sums(const Lane* lane_in, const double* wi, double* act, int h) const {
+    const int stride = hidden * kLanes;  // one input's weights of every hidden unit
+    double acc[kUnits][kLanes];
+    const double* x0 = lane_in[0].data();
+    for (int u = 0; u < kUnits; ++u)
+      for (int k = 0; k < kLanes; ++k) acc[u][k] = wi[(h + u) * kLanes + k] * x0[k];
+    for (int i = 1; i < inputs; ++i) {
+      const double* xi = lane_in[i].data();
+      const double* w = wi + static_cast<std::size_t>(i) * stride + h * kLanes;
+      for (int u = 0; u < kUnits; ++u)
+        for (int k = 0; k < kLanes; ++k) {
+          // The vector mode fuses the multiply-add (std::fma, exact on every CPU); libm mode
+          // rounds twice, exactly as the listing's plain loop.
+          if constexpr (kMath == MathMode::vector)
+            acc[u][k] = mul_add(w[u * kLanes + k], xi[k], acc[u][k]);
+          else
+            acc[u][k] += w[u * kLanes + k] * xi[k];
+        }
+    }
+    for (int u = 0; u < kUnits; ++u)
+      for (int k = 0; k < kLanes; ++k) act[(h + u) * kLanes + k] = acc[u][k];
+  }
+
+  // The network's outputs for one block: hidden units first, all of them side by side (each
+  // sum in input order), so the sums and the logistic functions are independent SIMD streams.
+  template <MathMode kMath>
+  void forward(int b, Lane& out0, Lane& out1) {
+    const Lane* lane_in = &in[static_cast<std::size_t>(b) * inputs];
+    const double* wi = w_ih[static_cast<std::size_t>(b) * inputs * hidden].data();
+    const double* wo = w_ho[static_cast<std::size_t>(b) * hidden * NetworkShape::kOutputs].data();
+    double* act = hidden_act[0].data();
+    const int count = hidden * kLanes;
+    int h = 0;
+    for (; h + 7 <= hidden; h += 7) hidden_sums<kMath, 7>(lane_in, wi, act, h);
+    for (; h + 4 <= hidden; h += 4) hidden_sums<kMath, 4>(lane_in, wi, act, h);
+    for (; h < hidden; ++h) hidden_sums<kMath, 1>(lane_in, wi, act, h);
+    if constexpr (kMath == MathMode::vector)
+      sigmoid_vector(act, act, count);
+    else
+      sigmoid_libm(act, act, count, live);
+    double o0[kLanes], o1[kLanes];
+    for (int k = 0; k < kLanes; ++k) {
+      o0[k] = wo[k] * act[k];
+      o1[k] = wo[kLanes + k] * act[k];
+    }
+    for (int h = 1; h < hidden; ++h) {
+      const double* a = act + h * kLanes;
+      const double* w0 = wo + (2 * h) * kLanes;
+      const double* w1 = wo + (2 * h + 1) * kLanes;
+      for (int k = 0; k < kLanes; ++k) {
+        if constexpr (kMath == MathMode::vector) {
+          o0[k] = mul_add(w0[k], a[k], o0[k]);
+          o1[k] = mul_add(w1[k], a[k], o1[k]);
+        } else {
+          o0[k] += w0[k] * a[k];
+          o1[k] += w1[k] * a[k];
+        }
+      }
+    }
+    if constexpr (kMath == MathMode::vector) {
+      sigmoid_vector(o0, out0.data(), kLanes);
+      sigmoid_vector(o1, out1.data(), kLanes);
+    } else {
+      sigmoid_libm(o0, out0.data(), kLanes, live);
+      sigmoid_libm(o1, out1.data(), kLanes, live);
+    }
+  }
+
+  // Network forward, delay lines, kinematics and sensors for one block.
+  void step_block(int b) {
+    Lane* lane_in = &in[static_cast<std::size_t>(b) * inputs];
+    std::copy_n(lane_in, inputs, &prev_in[static_cast<std::size_t>(b) * inputs]);
+    Lane out0, out1;
+    if (config.numerics.math == MathMode::vector)
+      forward<MathMode::vector>(b, out0, out1);
+    else
+      forward<MathMode::libm>(b, out0, out1);
+    // Delay lines hold the sigmoid outputs, most recent first.
+    if (config.network.delay_lines == DelayLines::text) {
+      for (int d = shape.delay - 1; d >= 1; --d) {
+        lane_in[kFirstDelaySlot + 2 * d] = lane_in[kFirstDelaySlot + 2 * (d - 1)];
+        lane_in[kFirstDelaySlot + 2 * d + 1] = lane_in[kFirstDelaySlot + 2 * (d - 1) + 1];
+      }
+    } else {
+      // The listing's bpann::ffd shift, index j*i instead of (i-1)*outputs + j.
+      for (int i = shape.delay; i > 1; --i)
+        for (int j = 0; j < NetworkShape::kOutputs; ++j)
+          lane_in[kFirstDelaySlot + j * i] = lane_in[kFirstDelaySlot + j * (i - 1)];
+    }
+    if (shape.delay > 0) {
+      lane_in[kFirstDelaySlot] = out0;
+      lane_in[kFirstDelaySlot + 1] = out1;
+    }
+
+    // Kinematics (text): turn first, then move by the slower wheel when both wheels agree.
+    Lane left = 2.0 * out0 - 1.0;
+    Lane right = 2.0 * out1 - 1.0;
+    if (noisy) apply_motor_noise(b, left, right);
+    turn[b] = (right - left) / config.robot.wheelbase;
+    Lane h = heading[b] + turn[b];
+    const double two_pi = 2 * config.robot.pi;
+    double dist[kLanes];
+    if (config.robot.heading_wrap == HeadingWrap::wrap) {
+      h = h - two_pi * (h * (1.0 / two_pi)).floor();
+      for (int k = 0; k < kLanes; ++k) h[k] = h[k] >= two_pi ? h[k] - two_pi : h[k];
+    } else {
+      for (int k = 0; k < kLanes; ++k) h[k] = wrap_angle(h[k]);
+    }
+    const bool faster = config.robot.reverse == ReverseRule::faster;
+    for (int k = 0; k < kLanes; ++k) {
+      const double l = left[k], r = right[k];
+      const double back = faster ? (l < r ? l : r) : (l > r ? l : r);
+      dist[k] = (l > 0.0 && r > 0.0) ? (l < r ? l : r) : (l < 0.0 && r < 0.0) ? back : 0.0;
+    }
+    const Lane old_heading = heading[b];
+    heading[b] = h;
+    heading_vector(b);
+    const double* c = cos_h[b].data();
+    const double* s = sin_h[b].data();
+    double* px = x[b].data();
+    double* py = y[b].data();
+    const WorldConfig& w = config.world;
+    const double width = w.width, height = w.height;
+    double nx[kLanes], ny[kLanes];
+    for (int k = 0; k < kLanes; ++k) {
+      const double tx = px[k] + dist[k] * c[k], ty = py[k] + dist[k] * s[k];
+      nx[k] = tx < 0.0 ? 0.0 : (tx > width ? width : tx);
+      ny[k] = ty < 0.0 ? 0.0 : (ty > height ? height : ty);
+    }
+    // The proposed point, before any obstacle: the listing marks cells and finds its region here.
+    double* mx = mark_x[b].data();
+    double* my = mark_y[b].data();
+    bool in_obstacle[kLanes];
+    for (int k = 0; k < kLanes; ++k) {
+      mx[k] = nx[k];
+      my[k] = ny[k];
+      in_obstacle[k] = false;
+    }
+    // An obstacle clamps each coordinate to the side the current position lies on (listing).
+    for (const Rect& o : w.obstacles) {
+      const double x0 = o.x0, x1 = o.x1, y0 = o.y0, y1 = o.y1;
+      for (int k = 0; k < kLanes; ++k) {
+        const bool inside = nx[k] >= x0 && nx[k] <= x1 && ny[k] >= y0 && ny[k] <= y1;
+        double cx = nx[k], cy = ny[k];
+        cx = px[k] <= x0 ? x0 : cx;
+        cx = px[k] >= x1 ? x1 : cx;
+        cy = py[k] <= y0 ? y0 : cy;
+        cy = py[k] >= y1 ? y1 : cy;
+        nx[k] = inside ? cx : nx[k];
+        ny[k] = inside ? cy : ny[k];
+        in_obstacle[k] = in_obstacle[k] || inside;
+      }
+    }
+    const Rect& ch = w.charger;
+    const double cx0 = ch.x0, cx1 = ch.x1, cy0 = ch.y0, cy1 = ch.y1;
+    double* flag = charged[b].data();
+    if (w.charger_test == ChargerTest::centre) {
+      for (int k = 0; k < kLanes; ++k)
+        flag[k] = (nx[k] >= cx0 && nx[k] <= cx1 && ny[k] >= cy0 && ny[k] <= cy1) ? 1.0 : 0.0;
+    } else {
+      for (int k = 0; k < kLanes; ++k)
+        flag[k] = (!in_obstacle[k] && mx[k] >= cx0 && mx[k] <= cx1 && my[k] >= cy0 && my[k] <= cy1)
+                      ? 1.0
+                      : 0.0;
+    }
+    double* dx = lane_in[kDx].data();
+    double* dy = lane_in[kDy].data();
+    for (int k = 0; k < kLanes; ++k) {
+      dx[k] = nx[k] - px[k];
+      dy[k] = ny[k] - py[k];
+      px[k] = nx[k];
+      py[k] = ny[k];
+    }
+    sense(b);
+    if (noisy) {
+      apply_sensor_noise(b);
+      return;
+    }
+    if (skip_repeats) detect_repeats(b, dist, old_heading);
+  }
+
+  // Which lanes of a block will repeat their last move exactly, as long as the fitness task
+  // does not change the battery input (checked by the caller). Equal inputs give equal outputs,
+  // so the robot makes the same wheel commands again. A lane is at a fixed point when its pose
+  // did not change (a wall or obstacle stopped it, or it neither moves nor turns): every later
+  // step is the same. A lane spins in free space when it turns in place (distance 0) farther
+  // than a whisker's reach from every wall and obstacle: only its heading changes, and no
+  // whisker can touch whatever the heading.
+  void detect_repeats(int b, const double* dist, const Lane& old_heading) {
+    const Lane* now = &in[static_cast<std::size_t>(b) * inputs];
+    const Lane* before = &prev_in[static_cast<std::size_t>(b) * inputs];
+    bool same[kLanes], fixed[kLanes], free[kLanes];
+    for (int k = 0; k < kLanes; ++k) same[k] = fixed[k] = true;
+    for (int i = kDx; i < inputs; ++i) same_bits(now[i], before[i], same);
+    same_bits(heading[b], old_heading, fixed);
+    const double* px = x[b].data();
+    const double* py = y[b].data();
+    const double* dx = now[kDx].data();
+    const double* dy = now[kDy].data();
+    const double reach = whisker_reach;
+    const double width = config.world.width, height = config.world.height;
+    for (int k = 0; k < kLanes; ++k)
+      free[k] = px[k] - reach >= 0.0 && px[k] + reach <= width && py[k] - reach >= 0.0 &&
+                py[k] + reach <= height;
+    for (const Rect& o : config.world.obstacles) {
+      const double x0 = o.x0 - reach, x1 = o.x1 + reach, y0 = o.y0 - reach, y1 = o.y1 + reach;
+      for (int k = 0; k < kLanes; ++k)
+        free[k] = free[k] && (px[k] < x0 || px[k] > x1 || py[k] < y0 || py[k] > y1);
+    }
+    std::uint8_t* out = &repeat[static_cast<std::size_t>(b) * kLanes];
+    for (int k = 0; k < kLanes; ++k) {
+      const bool still = same[k] && dx[k] == 0.0 && dy[k] == 0.0;
+      out[k] = !still                        ? kChanging
+               : fixed[k]                    ? kFixedPoint
+               : (dist[k] == 0.0 && free[k]) ? kSpinInFreeSpace
+                                             : kChanging;
+    }
+  }
+
+  // The heading after `moves` more turns of the lane's last turn, by the kernel's own rule.
+  double advance_heading(double h, double step, int moves) const {
+    const double two_pi = 2 * config.robot.pi;
+    if (config.robot.heading_wrap == HeadingWrap::wrap) {
+      const double inverse = 1.0 / two_pi;
+      for (int m = 0; m < moves; ++m) {
+        h = h + step;
+        h = h - two_pi * std::floor(h * inverse);
+        h = h >= two_pi ? h - two_pi : h;
+      }
+      return h;
+    }
+    for (int m = 0; m < moves; ++m) h = wrap_angle(h + step);
+    return h;
+  }
+
+  // The noise of the lane's current step, or null (no table, or a finished lane's stale copy).
+  const NoiseTable* noise_of(int slot, int& t) const {
+    const NoiseTable* table = noise[slot];
+    if (!table || table->length() == 0) return nullptr;
+    t = std::min(tick[slot], table->length() - 1);
+    return table;
+  }
+
+  void apply_motor_noise(int b, Lane& left, Lane& right) const {
+    for (int k = 0; k < kLanes; ++k) {
+      int t = 0;
+      const NoiseTable* table = noise_of(b * kLanes + k, t);
+      if (!table) continue;
+      left[k] = std::clamp(left[k] + table->motor_left[t], -1.0, 1.0);
+      right[k] = std::clamp(right[k] + table->motor_right[t], -1.0, 1.0);
+    }
+  }
+
+  // dx, dy noise and whisker flips act on what the network sees, not on the robot.
+  void apply_sensor_noise(int b) {
+    Lane* lane_in = &in[static_cast<std::size_t>(b) * inputs];
+    for (int k = 0; k < kLanes; ++k) {
+      int t = 0;
+      const NoiseTable* table = noise_of(b * kLanes + k, t);
+      if (!table) continue;
+      lane_in[kDx][k] += table->dx[t];
+      lane_in[kDy][k] += table->dy[t];
+      if (table->flip_left[t]) lane_in[kLeftWhisker][k] = -lane_in[kLeftWhisker][k];
+      if (table->flip_right[t]) lane_in[kRightWhisker][k] = -lane_in[kRightWhisker][k];
+    }
+  }
+
+  // The fitness task's bookkeeping after a move; returns true when the evaluation is over.
+  // Exact repeats of the move that the task would only count are skipped at once.
+  template <class Task>
+  bool after_move(Task& task, int slot) {
+    const int b = slot / kLanes, k = slot % kLanes;
+    MoveInfo move;
+    move.x = x[b][k];
+    move.y = y[b][k];
+    const bool before_clamp = config.world.coverage_point == CoveragePoint::before_clamp;
+    move.mark_x = before_clamp ? mark_x[b][k] : move.x;
+    move.mark_y = before_clamp ? mark_y[b][k] : move.y;
+    const Lane* lane_in = &in[static_cast<std::size_t>(b) * inputs];
+    move.dx = lane_in[kDx][k];
+    move.dy = lane_in[kDy][k];
+    if (noise[slot]) {  // the task sees the true move, not the noisy input
+      int t = 0;
+      if (const NoiseTable* table = noise_of(slot, t)) {
+        move.dx -= table->dx[t];
+        move.dy -= table->dy[t];
+      }
+    }
+    move.charged = charged[b][k] > 0;
+    ++tick[slot];
+    const bool done = task.after_move(slot, move, cells);
+    const double battery = task.battery_input(slot);
+    in[static_cast<std::size_t>(b) * inputs + kBattery][k] = battery;
+    if (done || repeat[slot] == kChanging) return done;
+    if (battery != prev_in[static_cast<std::size_t>(b) * inputs + kBattery][k]) return false;
+    const int moves = task.idle_moves(slot, move.charged);
+    if (moves == 0) return false;
+    if (repeat[slot] == kSpinInFreeSpace)
+      heading[b][k] = advance_heading(heading[b][k], turn[b][k], moves);
+    tick[slot] += moves;
+    task.skip_moves(slot, moves);
+    return false;
+  }
+
+  // Moves slot `from` into slot `to` (both state and weights).
+  void move_slot(int from, int to) {
+    const int bf = from / kLanes, kf = from % kLanes, bt = to / kLanes, kt = to % kLanes;
+    const auto copy_lanes = [&](std::vector<Lane>& v, int per_block) {
+      for (int j = 0; j < per_block; ++j)
+        v[static_cast<std::size_t>(bt) * per_block + j][kt] =
+            v[static_cast<std::size_t>(bf) * per_block + j][kf];
+    };
+    copy_lanes(in, inputs);
+    copy_lanes(prev_in, inputs);
+    copy_lanes(w_ih, inputs * hidden);
+    copy_lanes(w_ho, hidden * NetworkShape::kOutputs);
+    for (auto* v : {&x, &y, &heading, &cos_h, &sin_h, &charged, &mark_x, &mark_y, &turn})
+      (*v)[bt][kt] = (*v)[bf][kf];
+    particle[to] = particle[from];
+    noise[to] = noise[from];
+    tick[to] = tick[from];
+    repeat[to] = repeat[from];
+    std::visit([&](auto& t) { t.move_slot(from, to); }, task);
+    cells.move_slot(from, to);
+  }
+
+  void capture_end(int slot) {
+    const int b = slot / kLanes, k = slot % kLanes, p = particle[slot];
+    for (int i = 0; i < inputs; ++i)
+      end_inputs[static_cast<std::size_t>(p) * inputs + i] =
+          in[static_cast<std::size_t>(b) * inputs + i][k];
+    end_heading[p] = heading[b][k];
+    end_charged[p] = charged[b][k];
+  }
+
+  // The listing's evaluation order (fitness.state = carried, network.buffer = persistent):
+  // `chains` swarms of equal size side by side; within a chain, particle p starts from the
+  // state particle p - 1 ended in (the last particle hands over to the next call), so the
+  // chains step in lockstep, one particle index at a time. Persistent buffers belong to rows.
+  int chains = 1;
+  std::vector<double> carry_inputs, carry_heading, carry_charged;
+  std::vector<char> carry_valid;
+  std::vector<double> buffers;
+
+  void run_stateful(std::span<const double> positions, std::span<EpisodeResult> results) {
+    const int count = static_cast<int>(results.size());
+    const bool carried = config.fitness.state == EvaluationState::carried;
+    const bool persistent = config.network.buffer == RecurrentBuffer::persistent;
+    if (count % chains != 0)
+      throw std::invalid_argument("Evaluator: rows are not a whole number of chains");
+    const int per_chain = count / chains;
+    const std::size_t dim = static_cast<std::size_t>(shape.weight_count());
+    const int slots = shape.delay * NetworkShape::kOutputs;
+    if (buffers.size() != static_cast<std::size_t>(count) * slots)
+      buffers.assign(static_cast<std::size_t>(count) * slots, 0.0);
+    if (carry_valid.size() != static_cast<std::size_t>(chains)) {
+      carry_valid.assign(chains, 0);
+      carry_inputs.assign(static_cast<std::size_t>(chains) * kFirstDelaySlot, 0.0);
+      carry_heading.assign(chains, config.world.start.heading);
+      carry_charged.assign(chains, 0.0);
+    }
+    const int rounds = carried ? per_chain : 1;
+    const int width = carried ? chains : count;
+    std::vector<double> subset(static_cast<std::size_t>(width) * dim);
+    std::vector<EpisodeResult> out(width);
+    std::vector<EpisodeSetup> setups(width);
+    std::vector<int> rows(width);
+    for (int round = 0; round < rounds; ++round) {
+      for (int j = 0; j < width; ++j) {
+        const int row = carried ? j * per_chain + round : j;
+        rows[j] = row;
+        std::copy_n(positions.begin() + static_cast<std::ptrdiff_t>(row * dim), dim,
+                    subset.begin() + static_cast<std::ptrdiff_t>(j * dim));
+        EpisodeSetup& setup = setups[j];
+        setup = EpisodeSetup{config.world.start, nullptr};
+        // data() + offset, not &buffers[i]: feed-forward rows have no slots and buffers is empty.
+        if (persistent) setup.buffer = buffers.data() + static_cast<std::size_t>(row) * slots;
+        if (carried && carry_valid[j]) {
+          setup.start.heading = carry_heading[j];
+          setup.carried_inputs = &carry_inputs[static_cast<std::size_t>(j) * kFirstDelaySlot];
+          setup.carried_charged = carry_charged[j];
+        }
+      }
+      run<false>(subset, out, nullptr, setups);
+      for (int j = 0; j < width; ++j) {
+        results[rows[j]] = out[j];
+        const double* end = &end_inputs[static_cast<std::size_t>(j) * inputs];
+        if (persistent)
+          std::copy_n(end + kFirstDelaySlot, slots,
+                      buffers.data() + static_cast<std::size_t>(rows[j]) * slots);
+        if (carried) {
+          std::copy_n(end, kFirstDelaySlot,
+                      &carry_inputs[static_cast<std::size_t>(j) * kFirstDelaySlot]);
+          carry_heading[j] = end_heading[j];
+          carry_charged[j] = end_charged[j];
+          carry_valid[j] = 1;
+        }
+      }
+    }
+  }
+
+  // Evaluates every row of `positions`; setups[p] gives row p's start (default: world.start).
+  template <bool kRecord>
+  void run(std::span<const double> positions, std::span<EpisodeResult> results,
+           std::vector<PathPoint>* path, std::span<const EpisodeSetup> setups = {}) {
+    std::visit([&](auto& t) { run_task<kRecord>(t, positions, results, path, setups); }, task);
+  }
+
+  // The lane loop, compiled for each task type.
+  template <bool kRecord, class Task>
+  void run_task(Task& task, std::span<const double> positions, std::span<EpisodeResult> results,
+                std::vector<PathPoint>* path, std::span<const EpisodeSetup> setups) {
+    const int count = static_cast<int>(results.size());
+    const std::size_t dim = static_cast<std::size_t>(shape.weight_count());
+    if (positions.size() != count * dim)
+      throw std::invalid_argument("Evaluator: positions size does not match");
+    reserve(count);
+    const EpisodeSetup plain{config.world.start, nullptr};
+    noisy = false;
+    for (int p = 0; p < count; ++p) {
+      const EpisodeSetup& setup = setups.empty() ? plain : setups[p];
+      noisy = noisy || setup.noise != nullptr;
+      load(p, p, positions.subspan(p * dim, dim), setup);
+    }
+    // A recorded path has one point per move, so it takes every move; with noise no two moves
+    // are the same.
+    skip_repeats = !kRecord && !noisy;
+    for (int b = 0; b < blocks; ++b) initial_sensors(b);
+    for (int p = 0; p < count && !setups.empty(); ++p) {
+      if (!setups[p].carried_inputs) continue;
+      Lane* lane_in = &in[static_cast<std::size_t>(p / kLanes) * inputs];
+      for (int i = kDx; i <= kIr; ++i) lane_in[i][p % kLanes] = setups[p].carried_inputs[i];
+      charged[p / kLanes][p % kLanes] = setups[p].carried_charged;
+    }
+    end_inputs.resize(static_cast<std::size_t>(count) * inputs);
+    end_heading.resize(count);
+    end_charged.resize(count);
+    int active = count;
+    while (active > 0) {
+      const int active_blocks = (active + kLanes - 1) / kLanes;
+      for (int b = 0; b < active_blocks; ++b) {
+        live = std::min(kLanes, active - b * kLanes);
+        step_block(b);
+      }
+      live = kLanes;
+      for (int slot = active - 1; slot >= 0; --slot) {
+        const bool done = after_move(task, slot);
+        if constexpr (kRecord) path->push_back({x[0][0], y[0][0], task.phase(0)});
+        if (!done) continue;
+        results[particle[slot]] = task.result(slot);
+        capture_end(slot);
+        --active;
+        if (slot != active) move_slot(active, slot);
+      }
+    }
+  }
+};
+
+}  // namespace detail
+
+Evaluator::Evaluator(const ModelConfig& config)
+    : shape_(NetworkShape::from(config.network)),
+      state_(std::make_unique<detail::KernelState>(config)) {}
+Evaluator::~Evaluator() = default;
+Evaluator::Evaluator(Evaluator&&) noexcept = default;
+Evaluator& Evaluator::operator=(Evaluator&&) noexcept = default;
+
+void Evaluator::evaluate(std::span<const double> positions, std::span<EpisodeResult> results,
+                         std::span<const std::uint64_t> episode_keys) {
+  const bool stateful = state_->config.fitness.state == EvaluationState::carried ||
+                        state_->config.network.buffer == RecurrentBuffer::persistent;
+  if (stateful && !state_->robust.has_value())
+    state_->run_stateful(positions, results);
+  else if (!state_->robust.has_value())
+    state_->run<false>(positions, results, nullptr);
+  else
+    state_->run_robust<false>(positions, results, nullptr, episode_keys);
+}
+
+void Evaluator::set_chains(int chains) {
+  if (chains < 1) throw std::invalid_argument("Evaluator::set_chains: need at least 1");
+  state_->chains = chains;
+  state_->carry_valid.clear();
+}
+
+SensorReading sense_at(const ModelConfig& config, const Pose& pose) {
+  detail::KernelState state(config);
+  state.reserve(1);
+  state.load(0, 0, std::vector<double>(state.shape.weight_count(), 0.0), {pose, nullptr});
+  state.x[0][0] = pose.x;
+  state.y[0][0] = pose.y;
+  state.heading[0][0] = pose.heading;
+  state.initial_sensors(0);
+  const auto* in = &state.in[0];
+  return {in[detail::kLeftWhisker][0], in[detail::kRightWhisker][0], in[detail::kIr][0]};
+}
+
+EpisodeResult Evaluator::evaluate_one(std::span<const double> weights, std::vector<PathPoint>* path,
+                                      std::uint64_t episode_key) {
+  EpisodeResult result;
+  const std::span<EpisodeResult> one(&result, 1);
+  if (state_->robust.has_value()) {
+    const std::uint64_t keys[1] = {episode_key};
+    if (path)
+      state_->run_robust<true>(weights, one, path, keys);
+    else
+      state_->run_robust<false>(weights, one, nullptr, keys);
+  } else if (path) {
+    state_->run<true>(weights, one, path);
+  } else {
+    state_->run<false>(weights, one, nullptr);
+  }
+  return result;
+}
+
+}  // namespace mightysim

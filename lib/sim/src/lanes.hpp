@@ -1,0 +1,127 @@
+#pragma once
+// Lane math of the lockstep kernel (private to lib/sim): the SIMD lane type and the vectorised
+// sin, cos and logistic function. Header-only, so the kernel's one translation unit inlines it.
+#include <Eigen/Core>
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <numbers>
+
+namespace mightysim::detail {
+
+constexpr int kLanes = 8;
+using Lane = Eigen::Array<double, kLanes, 1>;
+
+constexpr double kTwoPi = 2 * std::numbers::pi;
+
+// sin and cos of x in [0, 2*pi), vectorised: Cody-Waite reduction to r in [-pi/4, pi/4] by the
+// nearest multiple of pi/2, then the Cephes minimax polynomials (about 1 ulp). Eigen 3.4 has
+// no double-precision vector sin/cos, and libm's scalar sincos would dominate the step.
+inline void sincos_vector(const Lane& x, Lane& sin_out, Lane& cos_out) {
+  constexpr double kTwoOverPi = 0.63661977236758134308;
+  constexpr double kPiOver2Hi = 1.57079632679489655800e+00;  // pi/2 rounded to double
+  constexpr double kPiOver2Lo = 6.12323399573676603587e-17;  // pi/2 - kPiOver2Hi
+  const Lane q = (x * kTwoOverPi + 0.5).floor();
+  const Lane r = (x - q * kPiOver2Hi) - q * kPiOver2Lo;
+  const Lane z = r * r;
+  const Lane sin_r = r + r * z *
+                             (((((1.58962301576546568060e-10 * z - 2.50507477628578072866e-8) * z +
+                                 2.75573136213857245213e-6) *
+                                    z -
+                                1.98412698295895385996e-4) *
+                                   z +
+                               8.33333333332211858878e-3) *
+                                  z -
+                              1.66666666666666307295e-1);
+  const Lane cos_r = 1.0 - 0.5 * z +
+                     z * z *
+                         (((((-1.13585365213876817300e-11 * z + 2.08757008419747316778e-9) * z -
+                             2.75573141792967388112e-7) *
+                                z +
+                            2.48015872888517045348e-5) *
+                               z -
+                           1.38888888888730564116e-3) *
+                              z +
+                          4.16666666666665929218e-2);
+  const Lane quadrant = q - 4.0 * (q * 0.25).floor();  // q mod 4, in {0, 1, 2, 3}
+  // Plain lane loops: GCC turns these ternaries into masked SIMD, Eigen's select would not.
+  for (int k = 0; k < kLanes; ++k) {
+    const double qk = quadrant[k];
+    const bool swap = qk == 1.0 || qk == 3.0;
+    const double sk = swap ? cos_r[k] : sin_r[k];
+    const double ck = swap ? sin_r[k] : cos_r[k];
+    sin_out[k] = qk >= 2.0 ? -sk : sk;
+    cos_out[k] = (qk == 1.0 || qk == 2.0) ? -ck : ck;
+  }
+}
+
+// a * b + c with one rounding, on every build (docs/architecture.md, "The FMA rule"): std::fma
+// is exactly specified, so the result is the same on every CPU. With FMA hardware (the default
+// -march=native here) it is one vfmadd instruction; a build without it (x86-64-v2, the
+// `portable` preset) calls the C library's fma, slower but bit-identical.
+inline double mul_add(double a, double b, double c) {
+  return std::fma(a, b, c);
+}
+
+// The logistic function 1 / (1 + exp(-x)) of `count` values without libm: exp(t) = 2^n exp(r)
+// with n = round(t / ln 2) and |r| <= ln(2)/2, where exp(r) is its Taylor polynomial of degree
+// 13 (truncation error below 1e-17 relative). t is clamped to [-700, 700] so that 2^n stays a
+// normal double; beyond that the logistic is 0 or 1 to within 1e-304 anyway. Eigen 3.4's own
+// vector exp spends a division per call, which made it the kernel's bottleneck. The values are
+// independent, so a call over all hidden units of a block runs at SIMD throughput.
+inline void sigmoid_vector(const double* in, double* result, int count) {
+  constexpr double kLog2e = 1.4426950408889634074;
+  constexpr double kLn2Hi = 6.93147180369123816490e-01;  // ln 2, upper bits (exact times n)
+  constexpr double kLn2Lo = 1.90821492927058770002e-10;  // ln 2 - kLn2Hi
+  // Adding 1.5 * 2^52 rounds to the nearest integer and leaves n in the low mantissa bits;
+  // this vectorises where std::floor and std::bit_cast do not (GCC 12).
+  constexpr double kRoundMagic = 6755399441055744.0;
+  for (int k = 0; k < count; ++k) {
+    const double neg = -in[k];
+    const double t = neg < -700.0 ? -700.0 : (neg > 700.0 ? 700.0 : neg);
+    const double shifted = mul_add(t, kLog2e, kRoundMagic);
+    const double n = shifted - kRoundMagic;
+    const double r = mul_add(-n, kLn2Lo, mul_add(-n, kLn2Hi, t));
+    double p = 1.0 / 6227020800.0;  // 1/13!
+    p = mul_add(p, r, 1.0 / 479001600.0);
+    p = mul_add(p, r, 1.0 / 39916800.0);
+    p = mul_add(p, r, 1.0 / 3628800.0);
+    p = mul_add(p, r, 1.0 / 362880.0);
+    p = mul_add(p, r, 1.0 / 40320.0);
+    p = mul_add(p, r, 1.0 / 5040.0);
+    p = mul_add(p, r, 1.0 / 720.0);
+    p = mul_add(p, r, 1.0 / 120.0);
+    p = mul_add(p, r, 1.0 / 24.0);
+    p = mul_add(p, r, 1.0 / 6.0);
+    p = mul_add(p, r, 0.5);
+    p = mul_add(p, r, 1.0);
+    p = mul_add(p, r, 1.0);
+    // 2^n: the exponent field (n + 1023) << 52, taken from the low bits of `shifted`.
+    std::uint64_t bits;
+    std::memcpy(&bits, &shifted, sizeof bits);
+    bits = (bits + 1023) << 52;
+    double scale;
+    std::memcpy(&scale, &bits, sizeof scale);
+    result[k] = 1.0 / (1.0 + p * scale);
+  }
+}
+
+// The logistic function with libm's exp, as the listing: only the first `lanes` lanes of each
+// block of kLanes values are computed, since libm is paid per lane, not per vector; the rest of
+// a part-filled block is stale.
+inline void sigmoid_libm(const double* in, double* result, int count, int lanes) {
+  for (int base = 0; base < count; base += kLanes) {
+    for (int k = 0; k < lanes; ++k) result[base + k] = 1.0 / (1.0 + std::exp(-in[base + k]));
+    for (int k = lanes; k < kLanes; ++k) result[base + k] = 0.5;
+  }
+}
+
+// Bitwise equality of two lanes, lane by lane (+0 and -0 differ): a repeat must be exact.
+inline void same_bits(const Lane& a, const Lane& b, bool* same) {
+  std::uint64_t ua[kLanes], ub[kLanes];
+  std::memcpy(ua, a.data(), sizeof ua);
+  std::memcpy(ub, b.data(), sizeof ub);
+  for (int k = 0; k < kLanes; ++k) same[k] = same[k] && ua[k] == ub[k];
+}
+
+}  // namespace mightysim::detail
