@@ -3,7 +3,7 @@
 #include <fmt/core.h>
 
 #include "mightysim/core/error.hpp"
-#include "mightysim/study.hpp"
+#include "mightysim/experiment/study.hpp"
 
 namespace mightysim::cli {
 
@@ -36,7 +36,7 @@ ModelConfig parse_model_command(const Args& args, po::options_description& own,
     file_options.add(study);
     parse_config_file(vm["config"].as<std::string>(), file_options, vm, sources);
   }
-  return build_model_config(vm, sources);
+  return build_model_config(option_values(vm), sources);
 }
 
 std::string model_command_help(const std::string& usage, const po::options_description& own,

@@ -6,8 +6,8 @@
 #include <vector>
 
 #include "commands.hpp"
-#include "mightysim/config_loader.hpp"
 #include "mightysim/reports/report.hpp"
+#include "options.hpp"
 
 namespace mightysim::cli {
 

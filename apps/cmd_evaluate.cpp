@@ -5,8 +5,8 @@
 #include "cli_common.hpp"
 #include "mightysim/core/error.hpp"
 #include "mightysim/core/io.hpp"
+#include "mightysim/experiment/training.hpp"
 #include "mightysim/sim/evaluator.hpp"
-#include "mightysim/training.hpp"
 
 namespace mightysim::cli {
 

@@ -1,9 +1,9 @@
 #include <fmt/core.h>
 
 #include "commands.hpp"
-#include "mightysim/config_loader.hpp"
 #include "mightysim/core/error.hpp"
 #include "mightysim/fitness/fitness.hpp"
+#include "options.hpp"
 
 namespace mightysim::cli {
 

@@ -14,8 +14,8 @@
 #include "mightysim/core/error.hpp"
 #include "mightysim/core/io.hpp"
 #include "mightysim/core/sha256.hpp"
-#include "mightysim/slurm.hpp"
-#include "mightysim/study.hpp"
+#include "mightysim/experiment/slurm.hpp"
+#include "mightysim/experiment/study.hpp"
 
 extern char** environ;
 
@@ -49,8 +49,8 @@ Manifest manifest_of_config(const std::string& path) {
   po::variables_map vm;
   OptionSources sources;
   parse_config_file(path, file_options, vm, sources);
-  return make_manifest(build_study_settings(vm, sources), build_model_config(vm, sources),
-                       MIGHTYSIM_VERSION);
+  return make_manifest(build_study_settings(option_values(vm), sources),
+                       build_model_config(option_values(vm), sources), MIGHTYSIM_VERSION);
 }
 
 // A folder the tasks will write (DIR, or a shard folder) must be new or hold this same study.

@@ -13,13 +13,13 @@
 #include <vector>
 
 #include "commands.hpp"
-#include "mightysim/config_loader.hpp"
 #include "mightysim/stats/bootstrap.hpp"
 #include "mightysim/stats/compare.hpp"
 #include "mightysim/stats/data_reader.hpp"
 #include "mightysim/stats/error.hpp"
 #include "mightysim/stats/paper.hpp"
 #include "mightysim/stats/series.hpp"
+#include "options.hpp"
 #include "stats_output.hpp"
 
 namespace mightysim::cli {

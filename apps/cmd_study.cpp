@@ -12,8 +12,8 @@
 #include "cli_common.hpp"
 #include "mightysim/config/parameters.hpp"
 #include "mightysim/core/error.hpp"
+#include "mightysim/experiment/study.hpp"
 #include "mightysim/reports/report.hpp"
-#include "mightysim/study.hpp"
 
 namespace mightysim::cli {
 
@@ -205,8 +205,9 @@ int run_study(const Args& args) {
       if (find_parameter(key) || key.rfind("study.", 0) == 0) given = true;
     if (given) {
       if (!vm.count("config")) fill_from_manifest(manifest, vm);
-      const Manifest candidate = make_manifest(build_study_settings(vm, sources),
-                                               build_model_config(vm, sources), MIGHTYSIM_VERSION);
+      const Manifest candidate =
+          make_manifest(build_study_settings(option_values(vm), sources),
+                        build_model_config(option_values(vm), sources), MIGHTYSIM_VERSION);
       if (candidate.config_hash != manifest.config_hash)
         throw InputError(
             fmt::format("--resume {}: the given config differs from the folder's manifest: {}; "
@@ -214,8 +215,8 @@ int run_study(const Args& args) {
                         dir.string(), describe_manifest_difference(manifest, candidate)));
     }
   } else {
-    manifest = make_manifest(build_study_settings(vm, sources), build_model_config(vm, sources),
-                             MIGHTYSIM_VERSION);
+    manifest = make_manifest(build_study_settings(option_values(vm), sources),
+                             build_model_config(option_values(vm), sources), MIGHTYSIM_VERSION);
   }
 
   int threads = available_cores();

@@ -6,7 +6,7 @@
 #include "cli_common.hpp"
 #include "mightysim/core/error.hpp"
 #include "mightysim/core/io.hpp"
-#include "mightysim/trial_files.hpp"
+#include "mightysim/experiment/trial_files.hpp"
 
 namespace mightysim::cli {
 

@@ -1,14 +1,15 @@
 # The dependency rule of docs/architecture.md, checked (test `module_includes`): a module's files
 # include headers of itself and of the modules below it only. A header of module M is included as
-# "mightysim/M/NAME.hpp"; the headers still in lib/include/mightysim/ (the engine part of lib/
-# not split yet) are included as "mightysim/NAME.hpp" and count as module `engine`.
+# "mightysim/M/NAME.hpp"; "mightysim/NAME.hpp" (no module folder) belongs to no module and is
+# refused everywhere. Boost.Program_options (<boost/program_options...>) is included in apps/
+# only.
 #
 #   cmake -DSOURCE_DIR=<repo> -P cmake/check_module_includes.cmake
 #
 # Each module: its folders, then the modules it may include (itself included). Keep this table,
 # the targets' link lines (lib/*/CMakeLists.txt) and docs/architecture.md's module map in step.
 cmake_minimum_required(VERSION 3.25)
-set(module_names core results world nn pso fitness config sim engine stats reports apps)
+set(module_names core results world nn pso fitness config sim experiment stats reports apps)
 set(core_dirs lib/core)
 set(core_allowed core)
 set(results_dirs lib/results)
@@ -25,14 +26,14 @@ set(config_dirs lib/config)
 set(config_allowed config world nn pso fitness core)
 set(sim_dirs lib/sim)
 set(sim_allowed sim config world nn pso fitness core)
-set(engine_dirs lib/src lib/include)
-set(engine_allowed engine sim config world nn pso fitness core)
+set(experiment_dirs lib/experiment)
+set(experiment_allowed experiment sim config world nn pso fitness core)
 set(stats_dirs stats)
 set(stats_allowed stats)
 set(reports_dirs reports)
 set(reports_allowed reports results stats core)
 set(apps_dirs apps)
-set(apps_allowed apps reports results stats engine sim config world nn pso fitness core)
+set(apps_allowed apps reports results stats experiment sim config world nn pso fitness core)
 
 if(NOT SOURCE_DIR)
   message(FATAL_ERROR "check_module_includes: pass -DSOURCE_DIR=<repository root>")
@@ -53,16 +54,22 @@ foreach(module IN LISTS module_names)
     file(GLOB_RECURSE files "${SOURCE_DIR}/${dir}/*.cpp" "${SOURCE_DIR}/${dir}/*.hpp")
     foreach(file IN LISTS files)
       math(EXPR checked "${checked} + 1")
+      file(RELATIVE_PATH rel "${SOURCE_DIR}" "${file}")
+      if(NOT module STREQUAL "apps")
+        file(STRINGS "${file}" boost_po REGEX "^[ \t]*#[ \t]*include[ \t]*[\"<]boost/program_options")
+        if(boost_po)
+          string(APPEND violations "\n  ${rel} (module ${module}) includes Boost.Program_options; only apps/ may")
+        endif()
+      endif()
       file(STRINGS "${file}" lines REGEX "^[ \t]*#[ \t]*include[ \t]*[\"<]mightysim/")
       foreach(line IN LISTS lines)
         string(REGEX MATCH "mightysim/[^\">]+" header "${line}")
         if(header MATCHES "^mightysim/([^/]+)/")
           set(included "${CMAKE_MATCH_1}")
         else()
-          set(included engine)
+          set(included "(none)")
         endif()
         if(NOT included IN_LIST ${module}_allowed)
-          file(RELATIVE_PATH rel "${SOURCE_DIR}" "${file}")
           string(APPEND violations "\n  ${rel} (module ${module}) includes ${header} (module ${included}); allowed: ${${module}_allowed}")
         endif()
       endforeach()

@@ -10,10 +10,10 @@
 
 #include "fuzz_common.hpp"
 #include "mightysim/config/parameters.hpp"
-#include "mightysim/config_loader.hpp"
 #include "mightysim/core/error.hpp"
-#include "mightysim/manifest.hpp"
-#include "mightysim/study.hpp"
+#include "mightysim/experiment/manifest.hpp"
+#include "mightysim/experiment/study.hpp"
+#include "options.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   namespace po = boost::program_options;
@@ -29,8 +29,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   OptionSources sources;
   try {
     parse_config_file(path, file_options, vm, sources);
-    const ModelConfig base = build_model_config(vm, sources);
-    const StudySettings settings = build_study_settings(vm, sources);
+    const ModelConfig base = build_model_config(option_values(vm), sources);
+    const StudySettings settings = build_study_settings(option_values(vm), sources);
     // make_manifest lists runs x conditions trials; keep that small so that a valid
     // `runs = 100000` does not make every input slow (its bound is tested elsewhere).
     if (static_cast<long long>(settings.runs) *

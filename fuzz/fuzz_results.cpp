@@ -16,7 +16,7 @@
 
 #include "fuzz_common.hpp"
 #include "mightysim/core/error.hpp"
-#include "mightysim/manifest.hpp"
+#include "mightysim/experiment/manifest.hpp"
 #include "mightysim/reports/report.hpp"
 #include "mightysim/results/reader.hpp"
 #include "mightysim/stats/error.hpp"

@@ -1,6 +1,7 @@
 # config: ModelConfig, the aggregate of the modules' configs, and the one parameter table (INI
-# keys, options, overrides, canonical text, --help). Uses world, nn, pso, fitness and core.
-add_library(mightysim_config src/model.cpp src/parameters.cpp)
+# keys, options, overrides, canonical text, --help); model options from plain key -> values text
+# (loader.hpp). Uses world, nn, pso, fitness and core.
+add_library(mightysim_config src/loader.cpp src/model.cpp src/parameters.cpp)
 add_library(mightysim::config ALIAS mightysim_config)
 target_include_directories(mightysim_config PUBLIC include)
 target_link_libraries(mightysim_config PUBLIC mightysim::world mightysim::nn mightysim::pso

@@ -8,7 +8,7 @@ add_executable(engine_tests
   reference_model_test.cpp
   training_test.cpp
 )
-target_link_libraries(engine_tests PRIVATE mightysim::lib mightysim::gtest_main)
+target_link_libraries(engine_tests PRIVATE mightysim::experiment mightysim::gtest_main)
 gtest_discover_tests(engine_tests DISCOVERY_TIMEOUT 60)
 
 # The train and evaluate commands, end to end through the real binary.

@@ -7,8 +7,8 @@
 #include "mightysim/config/parameters.hpp"
 #include "mightysim/core/error.hpp"
 #include "mightysim/core/rng.hpp"
+#include "mightysim/experiment/training.hpp"
 #include "mightysim/fitness/fitness.hpp"
-#include "mightysim/training.hpp"
 #include "test_support.hpp"
 
 namespace mightysim {

@@ -7,8 +7,8 @@
 
 #include "mightysim/config/parameters.hpp"
 #include "mightysim/core/rng.hpp"
+#include "mightysim/experiment/training.hpp"
 #include "mightysim/sim/evaluator.hpp"
-#include "mightysim/training.hpp"
 
 namespace mightysim {
 namespace {

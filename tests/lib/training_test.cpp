@@ -1,6 +1,6 @@
 #include <gtest/gtest.h>
 
-#include "mightysim/training.hpp"
+#include "mightysim/experiment/training.hpp"
 
 namespace mightysim {
 namespace {

@@ -8,7 +8,7 @@ foreach(name bad_inputs faults scale parsers)
                                                           nlohmann_json::nlohmann_json)
   add_dependencies(reliability_${name}_tests mightysim)
 endforeach()
-target_link_libraries(reliability_parsers_tests PRIVATE mightysim::lib mightysim::results)
+target_link_libraries(reliability_parsers_tests PRIVATE mightysim::options mightysim::experiment mightysim::results)
 target_link_libraries(reliability_faults_tests PRIVATE mightysim::core)
 
 mightysim_add_tests(reliability_bad_inputs_tests "*" "" 600)

@@ -4,11 +4,11 @@
 
 #include <fstream>
 
-#include "mightysim/config_loader.hpp"
 #include "mightysim/core/error.hpp"
+#include "mightysim/experiment/study.hpp"
 #include "mightysim/nn/network.hpp"
 #include "mightysim/results/reader.hpp"
-#include "mightysim/study.hpp"
+#include "options.hpp"
 #include "process.hpp"
 
 namespace {

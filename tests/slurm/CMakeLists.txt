@@ -9,7 +9,7 @@ target_link_libraries(mightysim_slurm_test_support PUBLIC mightysim_test_support
                                                           nlohmann_json::nlohmann_json)
 
 add_executable(slurm_script_tests script_test.cpp sha256_test.cpp)
-target_link_libraries(slurm_script_tests PRIVATE mightysim::lib mightysim_slurm_test_support
+target_link_libraries(slurm_script_tests PRIVATE mightysim::experiment mightysim_slurm_test_support
                                                  mightysim::gtest_main)
 add_dependencies(slurm_script_tests mightysim)
 mightysim_add_tests(slurm_script_tests "*" "" 300)

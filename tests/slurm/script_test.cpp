@@ -6,7 +6,7 @@
 #include <fstream>
 
 #include "mightysim/core/sha256.hpp"
-#include "mightysim/slurm.hpp"
+#include "mightysim/experiment/slurm.hpp"
 #include "support.hpp"
 
 namespace mightysim::slurm_test {

@@ -2,7 +2,7 @@
 # separate processes (kill -9 at fault injection points, concurrent runs, shards). Those with
 # "Long" in their suite name run whole tiny studies: labels `long` and `concurrency`.
 add_executable(study_config_tests study_config_test.cpp)
-target_link_libraries(study_config_tests PRIVATE mightysim::lib mightysim::gtest_main)
+target_link_libraries(study_config_tests PRIVATE mightysim::options mightysim::experiment mightysim::gtest_main)
 gtest_discover_tests(study_config_tests)
 
 add_executable(study_cli_tests study_cli_test.cpp)

@@ -8,11 +8,11 @@
 #include <map>
 
 #include "mightysim/config/parameters.hpp"
-#include "mightysim/config_loader.hpp"
 #include "mightysim/core/error.hpp"
 #include "mightysim/core/rng.hpp"
-#include "mightysim/manifest.hpp"
-#include "mightysim/study.hpp"
+#include "mightysim/experiment/manifest.hpp"
+#include "mightysim/experiment/study.hpp"
+#include "options.hpp"
 
 namespace mightysim {
 namespace {
@@ -35,7 +35,8 @@ Manifest manifest_from(const std::string& ini, const std::vector<std::string>& a
   OptionSources sources;
   parse_command_line(args, all, vm, sources);
   parse_config_file(path.string(), all, vm, sources);
-  return make_manifest(build_study_settings(vm, sources), build_model_config(vm, sources), "test");
+  return make_manifest(build_study_settings(option_values(vm), sources),
+                       build_model_config(option_values(vm), sources), "test");
 }
 
 std::string error_of(const std::string& ini, const std::vector<std::string>& args = {}) {

@@ -3,7 +3,7 @@
 #include <string>
 
 #include "mightysim/config/model.hpp"
-#include "mightysim/training.hpp"
+#include "mightysim/experiment/training.hpp"
 
 namespace mightysim {
 

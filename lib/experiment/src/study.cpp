@@ -1,5 +1,5 @@
 // The results folder (locks, study.csv, paper/, provenance) and the parallel trial runner.
-#include "mightysim/study.hpp"
+#include "mightysim/experiment/study.hpp"
 
 #include <fcntl.h>
 #include <fmt/core.h>
@@ -20,8 +20,8 @@
 #include "mightysim/core/error.hpp"
 #include "mightysim/core/fault.hpp"
 #include "mightysim/core/io.hpp"
-#include "mightysim/training.hpp"
-#include "mightysim/trial_files.hpp"
+#include "mightysim/experiment/training.hpp"
+#include "mightysim/experiment/trial_files.hpp"
 
 namespace mightysim {
 

@@ -11,7 +11,7 @@
 #include "mightysim/core/error.hpp"
 #include "mightysim/core/rng.hpp"
 #include "mightysim/core/text.hpp"
-#include "mightysim/study.hpp"
+#include "mightysim/experiment/study.hpp"
 
 namespace mightysim {
 
@@ -74,11 +74,6 @@ const std::vector<StudyParameter>& study_parameters() {
   return table;
 }
 
-void add_study_options(po::options_description& description) {
-  for (const auto& p : study_parameters())
-    description.add_options()(p.key.c_str(), po::value<std::vector<std::string>>(), p.help.c_str());
-}
-
 std::string describe_study_parameters() {
   std::string out;
   for (const auto& p : study_parameters()) {
@@ -139,11 +134,12 @@ ConditionSpec parse_condition(const std::string& text, const std::string& source
   return spec;
 }
 
-StudySettings build_study_settings(const po::variables_map& vm, const OptionSources& sources) {
+StudySettings build_study_settings(const OptionValues& given, const OptionSources& sources) {
   StudySettings s;
   const auto single = [&](const char* key) -> std::optional<std::string> {
-    if (!vm.count(key)) return std::nullopt;
-    const auto& values = vm[key].as<std::vector<std::string>>();
+    const auto found = given.find(key);
+    if (found == given.end()) return std::nullopt;
+    const std::vector<std::string>& values = found->second;
     if (values.size() > 1)
       throw InputError(fmt::format("{}: {}: given {} times (a duplicate key); give it once",
                                    sources.where(key), key, values.size()));
@@ -168,8 +164,8 @@ StudySettings build_study_settings(const po::variables_map& vm, const OptionSour
     }
     throw;
   }
-  if (vm.count("study.condition")) {
-    const auto& values = vm["study.condition"].as<std::vector<std::string>>();
+  if (const auto found = given.find("study.condition"); found != given.end()) {
+    const std::vector<std::string>& values = found->second;
     const bool from_file =
         !sources.from_command_line.count("study.condition") && !sources.config_path.empty();
     const std::vector<int> lines =

@@ -1,4 +1,4 @@
-#include "mightysim/manifest.hpp"
+#include "mightysim/experiment/manifest.hpp"
 
 #include <fmt/core.h>
 

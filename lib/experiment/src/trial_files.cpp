@@ -1,4 +1,4 @@
-#include "mightysim/trial_files.hpp"
+#include "mightysim/experiment/trial_files.hpp"
 
 #include <nlohmann/json.hpp>
 

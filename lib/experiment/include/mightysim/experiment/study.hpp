@@ -12,9 +12,9 @@
 #include <utility>
 #include <vector>
 
+#include "mightysim/config/loader.hpp"
 #include "mightysim/config/model.hpp"
-#include "mightysim/config_loader.hpp"
-#include "mightysim/manifest.hpp"
+#include "mightysim/experiment/manifest.hpp"
 
 namespace mightysim {
 
@@ -45,8 +45,6 @@ struct StudyParameter {
   bool repeatable = false;
 };
 const std::vector<StudyParameter>& study_parameters();
-// Adds every [study] key as `--study.key` (values kept as text).
-void add_study_options(po::options_description& description);
 std::string describe_study_parameters();
 
 // The paper's three architectures: ff (network.delay=0), td1 (1), td2 (2).
@@ -54,8 +52,9 @@ std::vector<ConditionSpec> default_conditions();
 // Parses `NAME: section.key=value, section.key=value`. A repeatable key (world.obstacle) may be
 // given several times, or with values separated by ';'. InputError naming `source` otherwise.
 ConditionSpec parse_condition(const std::string& text, const std::string& source);
-// Reads the study.* values of `vm`; messages cite `sources` (file and line of each condition).
-StudySettings build_study_settings(const po::variables_map& vm, const OptionSources& sources);
+// Reads the study.* keys of `values` (other keys are ignored); messages cite `sources` (file and
+// line of each condition).
+StudySettings build_study_settings(const OptionValues& values, const OptionSources& sources);
 
 // Trial seed (docs/formats.md): h = splitmix64(study_seed); h = splitmix64(h ^ fnv1a64(condition));
 // seed = splitmix64(h ^ run).

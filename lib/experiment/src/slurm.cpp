@@ -1,7 +1,7 @@
 // The job scripts of `mightysim slurm`. What a task does is decided in the script, at run
 // time: --resume when the folder already holds the study, a refusal (exit 2) when the binary
 // is not the one the script was written for.
-#include "mightysim/slurm.hpp"
+#include "mightysim/experiment/slurm.hpp"
 
 #include <fmt/core.h>
 

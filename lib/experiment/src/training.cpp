@@ -1,4 +1,4 @@
-#include "mightysim/training.hpp"
+#include "mightysim/experiment/training.hpp"
 
 #include <fmt/core.h>
 

@@ -1,12 +1,12 @@
 #pragma once
-// Boost.Program_options at the edge: model options from an INI file and the command line into a
-// validated ModelConfig. `[pso] w = 0.7` in a file and `--pso.w 0.7` on the command line are the
-// same option; the command line wins.
+// Boost.Program_options at the edge, and only here: the command line and the INI file of every
+// command. What the library gets is plain text per key (OptionValues, mightysim/config/
+// loader.hpp).
 #include <boost/program_options.hpp>
-#include <set>
 #include <string>
+#include <vector>
 
-#include "mightysim/config/model.hpp"
+#include "mightysim/config/loader.hpp"
 #include "mightysim/config/parameters.hpp"
 
 namespace mightysim {
@@ -16,14 +16,8 @@ namespace po = boost::program_options;
 // Adds every entry of `table` as `--section.key` (values kept as text, parsed by the table).
 void add_parameter_options(po::options_description& description,
                            const std::vector<Parameter>& table);
-
-// Where options came from, so messages can name the file and line of a bad value.
-struct OptionSources {
-  std::string config_path;                  // empty when no file was given
-  std::set<std::string> from_command_line;  // keys given as --section.key
-  // "FILE:LINE" (or "FILE") for a key read from the file, "command line" otherwise.
-  std::string where(const std::string& key) const;
-};
+// Adds every [study] key (study_parameters()) as `--study.key` (values kept as text).
+void add_study_options(po::options_description& description);
 
 // Parses a command's arguments strictly: options must be given in full (Boost's default would
 // take --gen for --generations), an option unknown to this command is refused by Boost (its
@@ -45,13 +39,7 @@ void parse_command_line(const std::vector<std::string>& args,
 void parse_config_file(const std::string& path, const po::options_description& file_options,
                        po::variables_map& vm, OptionSources& sources);
 
-// Applies the model parameters present in `vm` to the defaults and validates the result.
-ModelConfig build_model_config(const po::variables_map& vm, const OptionSources& sources);
-
-// The 1-based line of `section.key` in an INI file, or 0 when not found.
-int find_key_line(const std::string& path, const std::string& key);
-
-// Help text for a table: key, default, unit, range and meaning, one option per line.
-std::string describe_parameters(const std::vector<Parameter>& table, const ModelConfig& defaults);
+// The text-valued options of `vm` (every --section.key), as the library takes them.
+OptionValues option_values(const po::variables_map& vm);
 
 }  // namespace mightysim

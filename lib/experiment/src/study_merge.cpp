@@ -5,8 +5,8 @@
 
 #include "mightysim/core/error.hpp"
 #include "mightysim/core/io.hpp"
-#include "mightysim/study.hpp"
-#include "mightysim/trial_files.hpp"
+#include "mightysim/experiment/study.hpp"
+#include "mightysim/experiment/trial_files.hpp"
 
 namespace mightysim {
 

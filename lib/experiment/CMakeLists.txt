@@ -1,0 +1,19 @@
+# experiment: training (PSO over the kernel), trial files, the manifest, the study runner and its
+# [study] config, merge, and the Slurm job scripts. Takes options as plain text (config's
+# loader.hpp); Boost.Program_options stays in apps/. Uses sim, config, pso, nn, fitness, world and
+# core.
+add_library(mightysim_experiment
+  src/manifest.cpp
+  src/slurm.cpp
+  src/study.cpp
+  src/study_config.cpp
+  src/study_merge.cpp
+  src/training.cpp
+  src/trial_files.cpp
+)
+add_library(mightysim::experiment ALIAS mightysim_experiment)
+target_include_directories(mightysim_experiment PUBLIC include)
+target_link_libraries(mightysim_experiment
+  PUBLIC mightysim::sim mightysim::config mightysim::pso mightysim::nn mightysim::fitness
+         mightysim::world mightysim::core
+  PRIVATE fmt::fmt nlohmann_json::nlohmann_json)
