@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "commands.hpp"
+#include "mightysim/core/text.hpp"
 #include "mightysim/stats/bootstrap.hpp"
 #include "mightysim/stats/compare.hpp"
 #include "mightysim/stats/data_reader.hpp"
@@ -69,14 +70,8 @@ Args join_negative_values(const Args& args) {
 }
 
 double parse_double(const std::string& text, const std::string& what) {
-  std::string_view s = text;
-  if (!s.empty() && s.front() == '+') s.remove_prefix(1);
-  double v = 0.0;
-  const auto [ptr, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
-  if (s.empty() || ec != std::errc() || ptr != s.data() + s.size() || !std::isfinite(v)) {
-    throw InputError(what + ": not a finite number: '" + text + "'");
-  }
-  return v;
+  if (const auto v = to_real(text)) return *v;
+  throw InputError(what + ": not a finite number: '" + text + "'");
 }
 
 std::uint64_t parse_uint(const std::string& text, const std::string& what) {

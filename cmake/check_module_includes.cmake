@@ -9,11 +9,11 @@
 # Each module: its folders, then the modules it may include (itself included). Keep this table,
 # the targets' link lines (lib/*/CMakeLists.txt) and docs/architecture.md's module map in step.
 cmake_minimum_required(VERSION 3.25)
-set(module_names core results world nn pso fitness config sim experiment stats reports apps)
+set(module_names core world results nn pso fitness config sim experiment stats reports apps)
 set(core_dirs lib/core)
 set(core_allowed core)
 set(results_dirs lib/results)
-set(results_allowed results core)
+set(results_allowed results world core)
 set(world_dirs lib/world)
 set(world_allowed world core)
 set(nn_dirs lib/nn)
@@ -31,7 +31,7 @@ set(experiment_allowed experiment sim config world nn pso fitness core)
 set(stats_dirs stats)
 set(stats_allowed stats)
 set(reports_dirs reports)
-set(reports_allowed reports results stats core)
+set(reports_allowed reports results world stats core)
 set(apps_dirs apps)
 set(apps_allowed apps reports results stats experiment sim config world nn pso fitness core)
 

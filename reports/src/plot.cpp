@@ -420,7 +420,7 @@ std::string world_figure_svg(const WorldFigure& fig) {
       };
       if (!panel.path.empty()) visit(w.start_x, w.start_y);
       for (const auto& pt : panel.path)
-        if (pt.phase == results::Phase::Coverage) visit(pt.x, pt.y);
+        if (pt.phase == results::Phase::coverage) visit(pt.x, pt.y);
       for (int r = 0; r < nrows; ++r) {
         for (int c = 0; c < ncols;) {
           if (!visited[static_cast<std::size_t>(r) * ncols + c]) {
@@ -465,7 +465,7 @@ std::string world_figure_svg(const WorldFigure& fig) {
     std::string chg;
     double lastx = w.start_x, lasty = w.start_y;
     for (const auto& pt : panel.path) {
-      if (pt.phase == results::Phase::Coverage) {
+      if (pt.phase == results::Phase::coverage) {
         cov += fmt::format(" {},{}", px(X(pt.x)), px(Y(pt.y)));
       } else {
         if (chg.empty()) chg = fmt::format("{},{}", px(X(lastx)), px(Y(lasty)));

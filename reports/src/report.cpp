@@ -4,7 +4,6 @@
 #include <unistd.h>
 
 #include <algorithm>
-#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -16,6 +15,7 @@
 
 #include "mightysim/core/error.hpp"
 #include "mightysim/core/fault.hpp"
+#include "mightysim/core/text.hpp"
 #include "mightysim/reports/plot.hpp"
 #include "mightysim/results/reader.hpp"
 #include "mightysim/stats/compare.hpp"
@@ -236,10 +236,7 @@ std::string join(const std::vector<std::string>& parts, std::string_view sep,
 // Canonical config text shows numbers as %.17g ("0.80000000000000004"); a reader wants the
 // shortest text that means the same double ("0.8").
 std::string display_value(const std::string& v) {
-  double d = 0;
-  const auto [end, ec] = std::from_chars(v.data(), v.data() + v.size(), d);
-  if (ec == std::errc() && end == v.data() + v.size() && !v.empty() && std::isfinite(d))
-    return fmt::format("{}", d);
+  if (const auto d = to_real(v)) return fmt::format("{}", *d);
   return v;
 }
 

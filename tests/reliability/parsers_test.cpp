@@ -5,6 +5,7 @@
 #include <fstream>
 
 #include "mightysim/core/error.hpp"
+#include "mightysim/core/text.hpp"
 #include "mightysim/experiment/study.hpp"
 #include "mightysim/nn/network.hpp"
 #include "mightysim/results/reader.hpp"
@@ -83,6 +84,19 @@ TEST(Parsers, ResultsManifestGenerationsAreBoundedAndAllocateNothingByThemselves
   ASSERT_EQ(folder.conditions.size(), 1u);
   EXPECT_TRUE(folder.conditions[0].curve.empty());
   EXPECT_EQ(folder.trials_complete, 0u);
+}
+
+// The one real-number grammar (core/text.hpp) that config values, results files and the stats
+// command line share: blanks and one leading '+' allowed, the number in full, finite.
+TEST(Parsers, OneRealGrammarForConfigResultsAndCommandLine) {
+  EXPECT_EQ(to_real(" +0.25\t"), 0.25);
+  EXPECT_EQ(to_real("-1e3"), -1000.0);
+  EXPECT_EQ(to_real("0.80000000000000004"), 0.8);  // %.17g of 0.8 reads back as 0.8
+  for (const char* bad : {"", "+", "+-1", "++1", "1,5", "0x10", "1e999", "inf", "nan", "2 3"})
+    EXPECT_EQ(to_real(bad), std::nullopt) << bad;
+  EXPECT_EQ(parse_real("pso.w", "+0.7"), 0.7);
+  EXPECT_EQ(error_of([] { parse_real("pso.w", "+-1"); }), "pso.w = '+-1': not a number");
+  EXPECT_EQ(error_of([] { parse_real("pso.w", "1e999"); }), "pso.w = '1e999': not a finite number");
 }
 
 }  // namespace

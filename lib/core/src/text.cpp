@@ -16,6 +16,23 @@ namespace {
 
 constexpr std::string_view kBlanks = " \t\r\n";
 
+enum class RealText { number, malformed, not_finite };
+
+// to_real's grammar, telling a malformed text from one out of range (for parse_real's message).
+RealText scan_real(std::string_view text, double& value) {
+  text = trim(text);
+  // from_chars takes no leading '+'; accept one (but not "+-1").
+  if (!text.empty() && text.front() == '+') {
+    text.remove_prefix(1);
+    if (!text.empty() && (text.front() == '-' || text.front() == '+')) return RealText::malformed;
+  }
+  const auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
+  if (text.empty() || ec == std::errc::invalid_argument || ptr != text.data() + text.size())
+    return RealText::malformed;
+  if (ec == std::errc::result_out_of_range || !std::isfinite(value)) return RealText::not_finite;
+  return RealText::number;
+}
+
 [[noreturn]] void bad_value(const std::string& key, const std::string& text,
                             const std::string& reason) {
   throw InputError(fmt::format("{} = '{}': {}", key, text, reason));
@@ -51,15 +68,23 @@ std::string format_real(double value) {
   return fmt::format("{:.17g}", value);
 }
 
-double parse_real(const std::string& key, const std::string& raw) {
-  const std::string_view text = trim(raw);
+std::optional<double> to_real(std::string_view text) {
   double value = 0;
-  const auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
-  if (text.empty() || ec == std::errc::invalid_argument || ptr != text.data() + text.size())
-    bad_value(key, raw, "not a number");
-  if (ec == std::errc::result_out_of_range || !std::isfinite(value))
-    bad_value(key, raw, "not a finite number");
+  if (scan_real(text, value) != RealText::number) return std::nullopt;
   return value;
+}
+
+double parse_real(const std::string& key, const std::string& raw) {
+  double value = 0;
+  switch (scan_real(raw, value)) {
+    case RealText::number:
+      return value;
+    case RealText::malformed:
+      bad_value(key, raw, "not a number");
+    case RealText::not_finite:
+      bad_value(key, raw, "not a finite number");
+  }
+  bad_value(key, raw, "not a number");
 }
 
 int parse_count(const std::string& key, const std::string& raw) {

@@ -3,7 +3,6 @@
 #include <fmt/core.h>
 
 #include <algorithm>
-#include <charconv>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -20,22 +19,12 @@ namespace {
 using Json = nlohmann::json;
 namespace fs = std::filesystem;
 
-std::optional<double> to_double(std::string_view s) {
-  s = trim(s);
-  if (!s.empty() && s.front() == '+') s.remove_prefix(1);
-  double v = 0;
-  const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
-  if (ec != std::errc() || end != s.data() + s.size() || s.empty() || !std::isfinite(v))
-    return std::nullopt;
-  return v;
-}
-
 std::vector<double> reals(const std::string& key, std::string_view text, std::size_t count) {
   std::vector<double> out;
   std::istringstream in{std::string(text)};
   std::string word;
   while (in >> word) {
-    const auto v = to_double(word);
+    const auto v = to_real(word);
     if (!v) throw InputError(fmt::format("{} = '{}': '{}' is not a number", key, text, word));
     out.push_back(*v);
   }
@@ -117,8 +106,8 @@ std::variant<std::vector<double>, std::string> read_gbest_column(const fs::path&
     if (fields.size() != header.size())
       return fmt::format("line {}: {} fields, header has {}", line_no, fields.size(),
                          header.size());
-    const auto g = to_double(fields[gen_col]);
-    const auto f = to_double(fields[fit_col]);
+    const auto g = to_real(fields[gen_col]);
+    const auto f = to_real(fields[fit_col]);
     if (!g || !f) return fmt::format("line {}: not a number", line_no);
     if (*g != static_cast<double>(out.size()))
       return fmt::format("line {}: generation {} where {} was expected", line_no, *g, out.size());
@@ -148,14 +137,14 @@ std::variant<std::vector<PathPoint>, std::string> read_path(const fs::path& path
     const auto fields = split(trim(line), '\t');
     if (fields.size() != 3)
       return fmt::format("line {}: {} fields where 3 were expected", line_no, fields.size());
-    const auto x = to_double(fields[0]);
-    const auto y = to_double(fields[1]);
+    const auto x = to_real(fields[0]);
+    const auto y = to_real(fields[1]);
     if (!x || !y) return fmt::format("line {}: not a number", line_no);
     Phase phase;
     if (fields[2] == "coverage")
-      phase = Phase::Coverage;
+      phase = Phase::coverage;
     else if (fields[2] == "charge")
-      phase = Phase::Charge;
+      phase = Phase::charge;
     else
       return fmt::format("line {}: phase '{}' is neither coverage nor charge", line_no, fields[2]);
     if (keep) out.push_back({*x, *y, phase});
@@ -291,7 +280,7 @@ Manifest read_manifest_file(const fs::path& path) {
     cond.config = string_map(member(c, "config", cwhat), cwhat + " config");
     const auto g = cond.config.find("pso.generations");
     if (g == cond.config.end()) throw InputError(cwhat + ": config lacks pso.generations");
-    const auto gv = to_double(g->second);
+    const auto gv = to_real(g->second);
     if (!gv || *gv < 0 || *gv != std::floor(*gv) || *gv > 1e8)
       throw InputError(
           fmt::format("{}: pso.generations = '{}' is not a count in [0, 1e8]", cwhat, g->second));

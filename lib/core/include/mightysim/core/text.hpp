@@ -4,6 +4,7 @@
 // "KEY = 'TEXT': reason" (mightysim/core/error.hpp).
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -14,6 +15,11 @@ namespace mightysim {
 std::string_view trim(std::string_view text);
 // The fields of `text` between `separator`s (n separators give n + 1 fields, empty ones kept).
 std::vector<std::string_view> split(std::string_view text, char separator);
+
+// The one real-number grammar: blanks around it ignored, an optional leading '+' (not "+-1"),
+// then a number written in full as std::from_chars reads it; nullopt for anything else, for an
+// overflow and for inf or nan. parse_real, the results reader and the command line use it.
+std::optional<double> to_real(std::string_view text);
 
 // Value parsers; each names the key and the value on error. Leading and trailing blanks are
 // ignored.

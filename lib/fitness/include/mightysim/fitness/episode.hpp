@@ -1,6 +1,7 @@
 #pragma once
-// What an evaluation produces: its result, the phase of each move and the recorded path.
-#include <cstdint>
+// What an evaluation produces: its result; the phase of each move and the recorded path are
+// world/path.hpp.
+#include "mightysim/world/path.hpp"  // Phase, PathPoint
 
 namespace mightysim {
 
@@ -15,14 +16,6 @@ struct EpisodeResult {
   int steps_coverage = 0;  // moves made in phase 1
   int steps_charge = 0;    // moves made in phase 2
   friend bool operator==(const EpisodeResult&, const EpisodeResult&) = default;
-};
-
-enum class Phase : std::uint8_t { coverage = 1, charge = 2 };
-
-// One recorded move: the position after it and the phase it belongs to.
-struct PathPoint {
-  double x = 0, y = 0;
-  Phase phase = Phase::coverage;
 };
 
 }  // namespace mightysim

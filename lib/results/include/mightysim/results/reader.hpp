@@ -1,7 +1,8 @@
 #pragma once
 // Reader of a results folder (docs/formats.md "Results folder"): the manifest, provenance.jsonl
 // and each trial's generations.csv, summary.json and best_path.tsv. It needs nothing of the
-// simulator, so that the reports link only this and the statistics module.
+// simulator but world's types, so that the reports link only this, world and the statistics
+// module.
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -12,11 +13,15 @@
 #include <utility>
 #include <vector>
 
+#include "mightysim/world/path.hpp"
+#include "mightysim/world/world.hpp"
+
 namespace mightysim::results {
 
-struct Rect {
-  double x0 = 0, y0 = 0, x1 = 0, y1 = 0;
-};
+// The simulator's own types: the figures draw what it recorded.
+using mightysim::PathPoint;
+using mightysim::Phase;
+using mightysim::Rect;
 
 // The world geometry of a condition, parsed from its canonical config strings.
 struct World {
@@ -104,13 +109,6 @@ struct Trial {
   int steps_charge = 0;
   double first_gbest = 0;  // generation 0 of generations.csv
   double last_gbest = 0;   // last generation
-};
-
-enum class Phase { Coverage, Charge };
-
-struct PathPoint {
-  double x = 0, y = 0;
-  Phase phase = Phase::Coverage;
 };
 
 struct ConditionResults {
