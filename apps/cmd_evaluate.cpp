@@ -3,10 +3,10 @@
 #include <algorithm>
 
 #include "cli_common.hpp"
-#include "mightysim/error.hpp"
-#include "mightysim/evaluator.hpp"
-#include "mightysim/io.hpp"
-#include "mightysim/training.hpp"
+#include "mightysim/core/error.hpp"
+#include "mightysim/core/io.hpp"
+#include "mightysim/experiment/training.hpp"
+#include "mightysim/sim/evaluator.hpp"
 
 namespace mightysim::cli {
 

@@ -7,9 +7,9 @@
 
 #include "cli_common.hpp"
 #include "commands.hpp"
-#include "mightysim/error.hpp"
-#include "mightysim/fitness.hpp"
-#include "mightysim/io.hpp"
+#include "mightysim/core/error.hpp"
+#include "mightysim/fitness/fitness.hpp"
+#include "mightysim/core/io.hpp"
 #include "mightysim/reports/iohprofiler.hpp"
 
 namespace mightysim::cli {

@@ -16,8 +16,8 @@
 #include <ctime>
 #include <vector>
 
-#include "mightysim/evaluator.hpp"
-#include "mightysim/rng.hpp"
+#include "mightysim/core/rng.hpp"
+#include "mightysim/sim/evaluator.hpp"
 
 namespace {
 

@@ -52,3 +52,5 @@ add_subdirectory(portable)
 add_subdirectory(slurm)
 # mightysim export --format iohprofiler, checked by an independent reader.
 add_subdirectory(export)
+# The module dependency rule (docs/architecture.md), checked on the sources.
+add_subdirectory(architecture)

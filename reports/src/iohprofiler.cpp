@@ -5,8 +5,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "mightysim/error.hpp"
-#include "mightysim/results_reader.hpp"
+#include "mightysim/core/error.hpp"
+#include "mightysim/results/reader.hpp"
 
 namespace mightysim::reports {
 

@@ -5,10 +5,10 @@
 #include <cmath>
 #include <numbers>
 
-#include "mightysim/evaluator.hpp"
-#include "mightysim/parameters.hpp"
-#include "mightysim/rng.hpp"
-#include "mightysim/training.hpp"
+#include "mightysim/config/parameters.hpp"
+#include "mightysim/core/rng.hpp"
+#include "mightysim/experiment/training.hpp"
+#include "mightysim/sim/evaluator.hpp"
 
 namespace mightysim {
 namespace {

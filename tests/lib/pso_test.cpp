@@ -3,8 +3,8 @@
 #include <cmath>
 #include <numbers>
 
-#include "mightysim/error.hpp"
-#include "mightysim/pso.hpp"
+#include "mightysim/core/error.hpp"
+#include "mightysim/pso/pso.hpp"
 
 namespace mightysim {
 namespace {

@@ -8,8 +8,8 @@
 #include <cmath>
 #include <numbers>
 
-#include "mightysim/evaluator.hpp"
-#include "mightysim/rng.hpp"
+#include "mightysim/core/rng.hpp"
+#include "mightysim/sim/evaluator.hpp"
 
 namespace mightysim {
 namespace {

@@ -5,8 +5,8 @@
 
 #include <fstream>
 
-#include "mightysim/sha256.hpp"
-#include "mightysim/slurm.hpp"
+#include "mightysim/core/sha256.hpp"
+#include "mightysim/experiment/slurm.hpp"
 #include "support.hpp"
 
 namespace mightysim::slurm_test {

@@ -1,9 +1,9 @@
 // SHA-256 against the FIPS 180-2 example vectors and coreutils' sha256sum.
-#include "mightysim/sha256.hpp"
+#include "mightysim/core/sha256.hpp"
 
 #include <gtest/gtest.h>
 
-#include "mightysim/error.hpp"
+#include "mightysim/core/error.hpp"
 #include "support.hpp"
 
 namespace mightysim {
