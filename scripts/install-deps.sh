@@ -13,6 +13,7 @@ packages=(
   libgtest-dev libgmock-dev  # unit tests
   libbenchmark-dev           # benchmark executable
   librsvg2-bin               # rsvg-convert: the SVG figure tests render with it
+  chromium fonts-dejavu-core # headless browser of the `browser` test (report/viewer.html)
   clang libclang-rt-14-dev   # libFuzzer targets and sanitizer runtime
   slurm-wlm munge            # a private single-node Slurm for the `slurm` tests (scripts/slurm-local.sh)
 )

@@ -52,3 +52,5 @@ add_subdirectory(portable)
 add_subdirectory(slurm)
 # mightysim export --format iohprofiler, checked by an independent reader.
 add_subdirectory(export)
+# report/viewer.html in a real headless Chromium (label `browser`).
+add_subdirectory(viewer)

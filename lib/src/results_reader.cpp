@@ -232,6 +232,13 @@ std::vector<double> read_gbest_curve(const fs::path& generations_csv, int genera
   return std::move(std::get<std::vector<double>>(curve));
 }
 
+std::vector<PathPoint> read_best_path(const fs::path& best_path_tsv) {
+  auto path = read_path(best_path_tsv, true);
+  if (auto* err = std::get_if<std::string>(&path))
+    throw InputError(fmt::format("{}: {}", best_path_tsv.string(), *err));
+  return std::move(std::get<std::vector<PathPoint>>(path));
+}
+
 fs::path trial_dir(const fs::path& dir, const std::string& condition, int run) {
   return dir / "trials" / condition / fmt::format("run{}", run);
 }

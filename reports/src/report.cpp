@@ -17,6 +17,7 @@
 #include "mightysim/error.hpp"
 #include "mightysim/fault.hpp"
 #include "mightysim/reports/plot.hpp"
+#include "mightysim/reports/viewer.hpp"
 #include "mightysim/results_reader.hpp"
 #include "mightysim/stats/compare.hpp"
 #include "mightysim/stats/descriptive.hpp"
@@ -487,6 +488,7 @@ ReportOutcome write_report(const fs::path& results_dir, const fs::path& out_dir,
   }
 
   // ---- 2. Table 1 ----------------------------------------------------------------------------
+  std::vector<Table1Row> table1_rows;  // the same text again, for viewer.html
   md += "## 2. Table 1: best fitness per condition\n\n";
   md +=
       "*Best fitness* is the maximum over the runs of the final gbest fitness, the number the "
@@ -508,6 +510,7 @@ ReportOutcome write_report(const fs::path& results_dir, const fs::path& out_dir,
       const auto& tr = c.trials;
       if (tr.empty()) {
         t.rows.push_back({md_escape(c.condition.name), "—", "—", "0", "—", "—", "—", "—", "—"});
+        table1_rows.push_back({c.condition.name, "—", "—", "0", "—", "—"});
         csv.rows.push_back({c.condition.name, "", "", "0", "", "", "", "", ""});
         continue;
       }
@@ -536,6 +539,9 @@ ReportOutcome write_report(const fs::path& results_dir, const fs::path& out_dir,
       t.rows.push_back({md_escape(c.condition.name), "**" + fitness_text(best.fitness) + "**",
                         fmt::format("{}", best.run), fmt::format("{}", tr.size()), fix3(mean_f),
                         fix3(sd_f), fix3(median_f), fix3(mean_cov), fix3(mean_chg)});
+      table1_rows.push_back({c.condition.name, fitness_text(best.fitness),
+                             fmt::format("{}", best.run), fmt::format("{}", tr.size()),
+                             fix3(mean_f), fix3(sd_f)});
       csv.rows.push_back({c.condition.name, csv_num(best.fitness), fmt::format("{}", best.run),
                           fmt::format("{}", tr.size()), csv_num(mean_f), csv_num(sd_f),
                           csv_num(median_f), csv_num(mean_cov), csv_num(mean_chg)});
@@ -978,6 +984,13 @@ ReportOutcome write_report(const fs::path& results_dir, const fs::path& out_dir,
         "fitness): solid blue "
         "during the coverage phase, dashed orange during the return-to-charger phase, ending at "
         "the black square.\n\n";
+    writer.write("viewer.html", viewer_html(r, table1_rows));
+    md += fmt::format(
+        "`viewer.html` animates the best path of each run (of the first {} runs of a condition "
+        "and its best run) over the world, with play, pause and a step slider, colouring the "
+        "cells as the robot covers them; Figure 8 and Table 1 beside it. One file that opens "
+        "offline in a browser.\n\n",
+        ViewerOptions{}.max_runs_per_condition);
   }
 
   // ---- 7. Convergence ------------------------------------------------------------------------

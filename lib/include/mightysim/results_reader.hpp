@@ -151,6 +151,10 @@ ResultsFolder read_results(const std::filesystem::path& dir);
 // it is missing, malformed or not G + 1 rows long.
 std::vector<double> read_gbest_curve(const std::filesystem::path& generations_csv, int generations);
 
+// The points of a trial's best_path.tsv (any trial's, where read_results keeps only the best
+// trial's). Throws InputError naming the file when it is missing, malformed or truncated.
+std::vector<PathPoint> read_best_path(const std::filesystem::path& best_path_tsv);
+
 // The trial folder DIR/trials/<condition>/run<k>.
 std::filesystem::path trial_dir(const std::filesystem::path& dir, const std::string& condition,
                                 int run);
