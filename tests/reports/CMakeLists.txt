@@ -5,6 +5,7 @@ add_executable(reports_tests
   plot_test.cpp
   report_test.cpp
   test_support.cpp
+  viewer_test.cpp
 )
 target_link_libraries(reports_tests PRIVATE mightysim::reports mightysim::results mightysim::stats fmt::fmt
                                             nlohmann_json::nlohmann_json ZLIB::ZLIB mightysim::gtest_main)

@@ -301,7 +301,7 @@ TEST_F(RealStudy, WritesEveryFile) {
        {"report.md", "study.csv", "conditions.csv", "table1_best_fitness.csv", "final_fitness.csv",
         "curves.csv", "figure8_average_fitness.svg", "table2_ff_vs_td1.csv", "table3_ff_vs_td2.csv",
         "table4_td1_vs_td2.csv", "series_autocorrelation.csv", "run_level_pairs.csv",
-        "run_level_kruskal_wallis.csv", "figure7_best_paths.svg", "convergence.csv"})
+        "run_level_kruskal_wallis.csv", "figure7_best_paths.svg", "convergence.csv", "viewer.html"})
     EXPECT_TRUE(fs::exists(report() / f)) << f;
   for (const auto& e : fs::directory_iterator(report())) EXPECT_NE(e.path().extension(), ".tmp");
 }
