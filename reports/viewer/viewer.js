@@ -50,6 +50,7 @@
     speed: 5
   };
   var world = {};  // the world figure's elements for the selected condition
+  var pointAtGeneration = null;  // Figure 8's pointer, set by buildCurves
 
   // ---- small helpers ------------------------------------------------------------------------
 
@@ -414,7 +415,7 @@
     document.getElementById('readout-phase').textContent = run ? phase : 'no complete trial';
     document.getElementById('readout-position').textContent =
         '(' + fix3(x) + ', ' + fix3(y) + ')';
-    var total = view.replay ? view.replay.grid.columns * view.replay.grid.rows : 0;
+    var grid = gridOf(w), total = grid.columns * grid.rows;
     document.getElementById('readout-cells').textContent =
         cells + ' of ' + total + (run ? ' (summary.json: ' + run.cells + ' at the end)' : '');
     var label = document.getElementById('readout-fitness-label');
@@ -433,7 +434,8 @@
                                '. Shown instead: the covered-cell count so far and the trial\'s ' +
                                'final fitness from summary.json.' : '';
     }
-    publishState({ x: x, y: y, phase: phase, cells: cells, fitness: fitness });
+    publishState({ x: x, y: y, phase: phase, cells: cells,
+                   fitness: run && view.replay.exact ? fitness : null });
   }
 
   function play() {
@@ -604,7 +606,15 @@
       var px = (event.clientX - box.left) * width / box.width;
       show(gMax > 0 ? (px - left) / pw * gMax : 0);
     });
-    if (options.hover !== undefined) show(Number(options.hover));
+    // #hover=G: a real mousemove over generation G, through the handler above.
+    pointAtGeneration = function (gen) {
+      var box = element.getBoundingClientRect();
+      hit.dispatchEvent(new MouseEvent('mousemove', {
+        clientX: box.left + X(gen) * box.width / width,
+        clientY: box.top + (top + ph / 2) * box.height / height,
+        bubbles: true
+      }));
+    };
   }
 
   // ---- Table 1 ------------------------------------------------------------------------------
@@ -711,6 +721,7 @@
     if (options.speed === 'max' && view.run !== null)
       view.speed = Math.max(1, Math.ceil(selectedRun().x.length / 20));
     else if (options.speed !== undefined) view.speed = Math.max(1, Number(options.speed));
+    if (options.hover !== undefined && pointAtGeneration) pointAtGeneration(Number(options.hover));
     if (options.autoplay) play();
   }
 
