@@ -3,12 +3,16 @@
 #include <fmt/core.h>
 
 #include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <iterator>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 #include <string_view>
 #include <utility>
 
+#include "mightysim/error.hpp"
 #include "mightysim/reports/plot.hpp"
 #include "viewer_assets.hpp"  // generated from reports/viewer/ (reports/CMakeLists.txt)
 
@@ -20,6 +24,7 @@ namespace {
 static_assert(viewer_assets::kJs.find("</script") == std::string_view::npos);
 static_assert(viewer_assets::kCss.find("</style") == std::string_view::npos);
 
+namespace fs = std::filesystem;
 using Json = nlohmann::ordered_json;
 
 Json rect_json(const results::Rect& r) {
@@ -35,35 +40,73 @@ Json config_json(const std::map<std::string, std::string>& config) {
   return out;
 }
 
-Json run_json(const results::ResultsFolder& r, const results::ConditionResults& c,
-              const results::Trial& t) {
-  const auto points =
-      results::read_best_path(results::trial_dir(r.dir, c.condition.name, t.run) / "best_path.tsv");
-  Json xs = Json::array(), ys = Json::array();
-  std::string phases;
-  phases.reserve(points.size());
-  for (const auto& p : points) {
-    xs.push_back(p.x);
-    ys.push_back(p.y);
-    phases += p.phase == results::Phase::Coverage ? 'c' : 'h';
+// JSON text of a small object, '<' written as \u003c (the same inside a JSON string, where
+// alone it can occur), so that no "</script>" or "<!--" in a condition name ends the page's
+// data element early.
+std::string script_safe(const Json& j) {
+  std::string out;
+  for (const char ch : j.dump()) {
+    if (ch == '<')
+      out += "\\u003c";
+    else
+      out += ch;
   }
-  Json j;
-  j["run"] = t.run;
-  j["seed"] = fmt::format("{}", t.seed);  // a uint64 does not survive a JavaScript number
-  j["fitness"] = t.fitness;
-  j["coverage"] = t.coverage;
-  j["charge"] = t.charge;
-  j["cells"] = t.cells;
-  j["x"] = std::move(xs);
-  j["y"] = std::move(ys);
-  j["phase"] = std::move(phases);  // one letter per point: c = coverage, h = charge (home)
-  return j;
+  return out;
 }
 
-Json data_json(const results::ResultsFolder& r, const std::vector<Table1Row>& table1,
-               const ViewerOptions& options) {
-  Json conditions = Json::array();
-  for (const auto& c : r.conditions) {
+// The JSON text of `object` (not empty) with `members` (`,"key":value...` text) added before its
+// closing brace.
+std::string with_members(const Json& object, const std::string& members) {
+  std::string out = script_safe(object);
+  out.pop_back();  // '}'
+  return out + members + "}";
+}
+
+// A run's metadata, its path's coordinates as JSON arrays (the shortest text that reads back to
+// the same double, so the page holds best_path.tsv's exact values) and its phases as one letter
+// per point: c = coverage, h = charge (home). The arrays are written as text: a study of 10000
+// moves per path embeds millions of numbers, too many to hold as JSON values first.
+void append_run(std::string& out, const results::ResultsFolder& r,
+                const results::ConditionResults& c, const results::Trial& t) {
+  const fs::path file = results::trial_dir(r.dir, c.condition.name, t.run) / "best_path.tsv";
+  const auto points = results::read_best_path(file);
+  Json meta;
+  meta["run"] = t.run;
+  meta["seed"] = fmt::format("{}", t.seed);  // a uint64 does not survive a JavaScript number
+  meta["fitness"] = t.fitness;
+  meta["coverage"] = t.coverage;
+  meta["charge"] = t.charge;
+  meta["cells"] = t.cells;
+  std::string xs = ",\"x\":[", ys = ",\"y\":[", phases = ",\"phase\":\"";
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const auto& p = points[i];
+    if (!std::isfinite(p.x) || !std::isfinite(p.y))
+      throw InputError(fmt::format("{}: point {} is not finite", file.string(), i + 1));
+    if (i) xs += ',', ys += ',';
+    fmt::format_to(std::back_inserter(xs), "{}", p.x);
+    fmt::format_to(std::back_inserter(ys), "{}", p.y);
+    phases += p.phase == results::Phase::Coverage ? 'c' : 'h';
+  }
+  out += with_members(meta, xs + "]" + ys + "]" + phases + "\"");
+}
+
+std::string data_text(const results::ResultsFolder& r, const std::vector<Table1Row>& table1,
+                      const ViewerOptions& options) {
+  Json rows = Json::array();
+  for (const auto& t : table1)
+    rows.push_back({{"condition", t.condition},
+                    {"best_fitness", t.best_fitness},
+                    {"best_run", t.best_run},
+                    {"runs", t.runs},
+                    {"mean", t.mean},
+                    {"sd", t.sd}});
+  Json head;
+  head["study"] = r.manifest.study_name;
+  head["max_runs_per_condition"] = options.max_runs_per_condition;
+  head["table1"] = std::move(rows);
+  std::string conditions = ",\"conditions\":[";
+  for (std::size_t ci = 0; ci < r.conditions.size(); ++ci) {
+    const auto& c = r.conditions[ci];
     const auto& w = c.condition.world;
     Json world;
     world["width"] = w.width;
@@ -75,48 +118,25 @@ Json data_json(const results::ResultsFolder& r, const std::vector<Table1Row>& ta
     world["start"] = Json::array({w.start_x, w.start_y, w.start_heading});
     Json curve = Json::array();
     for (const auto& g : c.curve) curve.push_back(g.mean);  // as curves.csv's mean
-    Json runs = Json::array();
-    for (std::size_t i = 0; i < c.trials.size(); ++i)
-      if (i < options.max_runs_per_condition || (c.best_trial && i == *c.best_trial))
-        runs.push_back(run_json(r, c, c.trials[i]));
-    Json cj;
-    cj["name"] = c.condition.name;
-    cj["world"] = std::move(world);
-    cj["config"] = config_json(c.condition.config);
-    cj["runs_complete"] = c.trials.size();
-    cj["best_run"] = c.best_trial ? Json(c.trials[*c.best_trial].run) : Json(nullptr);
-    cj["curve"] = std::move(curve);
-    cj["runs"] = std::move(runs);
-    conditions.push_back(std::move(cj));
+    Json meta;
+    meta["name"] = c.condition.name;
+    meta["world"] = std::move(world);
+    meta["config"] = config_json(c.condition.config);
+    meta["runs_complete"] = c.trials.size();
+    meta["best_run"] = c.best_trial ? Json(c.trials[*c.best_trial].run) : Json(nullptr);
+    meta["curve"] = std::move(curve);
+    std::string runs = ",\"runs\":[";
+    bool first = true;
+    for (std::size_t i = 0; i < c.trials.size(); ++i) {
+      if (i >= options.max_runs_per_condition && !(c.best_trial && i == *c.best_trial)) continue;
+      if (!first) runs += ',';
+      first = false;
+      append_run(runs, r, c, c.trials[i]);
+    }
+    if (ci) conditions += ',';
+    conditions += with_members(meta, runs + "]");
   }
-  Json rows = Json::array();
-  for (const auto& t : table1)
-    rows.push_back({{"condition", t.condition},
-                    {"best_fitness", t.best_fitness},
-                    {"best_run", t.best_run},
-                    {"runs", t.runs},
-                    {"mean", t.mean},
-                    {"sd", t.sd}});
-  Json data;
-  data["study"] = r.manifest.study_name;
-  data["max_runs_per_condition"] = options.max_runs_per_condition;
-  data["conditions"] = std::move(conditions);
-  data["table1"] = std::move(rows);
-  return data;
-}
-
-// JSON inside a <script> element: '<' appears only within strings, where \u003c means the same,
-// so no "</script>" or "<!--" in a condition name can end the element early.
-std::string script_safe(const std::string& json) {
-  std::string out;
-  out.reserve(json.size());
-  for (const char ch : json) {
-    if (ch == '<')
-      out += "\\u003c";
-    else
-      out += ch;
-  }
-  return out;
+  return with_members(head, conditions + "]");
 }
 
 // The template with each {{NAME}} replaced once; the inserted text is not scanned again.
@@ -146,11 +166,10 @@ std::string fill_template(std::string_view tpl,
 
 std::string viewer_html(const results::ResultsFolder& results, const std::vector<Table1Row>& table1,
                         const ViewerOptions& options) {
-  const Json data = data_json(results, table1, options);
   return fill_template(viewer_assets::kHtml,
                        {{"TITLE", plot::xml_escape(results.manifest.study_name)},
                         {"STYLE", std::string(viewer_assets::kCss)},
-                        {"DATA", script_safe(data.dump())},
+                        {"DATA", data_text(results, table1, options)},
                         {"SCRIPT", std::string(viewer_assets::kJs)}});
 }
 
