@@ -54,3 +54,5 @@ add_subdirectory(slurm)
 add_subdirectory(export)
 # The module dependency rule (docs/architecture.md), checked on the sources.
 add_subdirectory(architecture)
+# report/viewer.html in a real headless Chromium (label `browser`).
+add_subdirectory(viewer)
