@@ -44,10 +44,14 @@ find_package(fmt REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(GTest REQUIRED)
 
+# The compile options above are the directories', not the targets' usage requirements, so the
+# installed package passes none of them (-march=..., sanitizers) to its consumers.
+include(cmake/package.cmake)
 add_subdirectory(stats)
 add_subdirectory(lib)
 add_subdirectory(reports)
 add_subdirectory(apps)
+mightysim_install_package()
 
 if(MIGHTYSIM_TESTS)
   enable_testing()

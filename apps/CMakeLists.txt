@@ -21,3 +21,4 @@ add_executable(mightysim
 )
 target_link_libraries(mightysim PRIVATE mightysim::options mightysim::experiment mightysim::stats mightysim::reports fmt::fmt nlohmann_json::nlohmann_json)
 target_compile_definitions(mightysim PRIVATE MIGHTYSIM_VERSION="${PROJECT_VERSION}")
+install(TARGETS mightysim RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT runtime)

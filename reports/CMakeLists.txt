@@ -24,5 +24,6 @@ add_library(mightysim_reports
   src/viewer.cpp
 )
 add_library(mightysim::reports ALIAS mightysim_reports)
-target_include_directories(mightysim_reports PUBLIC include PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
+mightysim_package_library(mightysim_reports)
+target_include_directories(mightysim_reports PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(mightysim_reports PUBLIC mightysim::results mightysim::stats PRIVATE mightysim::core fmt::fmt nlohmann_json::nlohmann_json)

@@ -15,5 +15,5 @@ add_library(mightysim_stats
   src/two_sample.cpp
 )
 add_library(mightysim::stats ALIAS mightysim_stats)
-target_include_directories(mightysim_stats PUBLIC include)
+mightysim_package_library(mightysim_stats)
 target_link_libraries(mightysim_stats PUBLIC Boost::headers)

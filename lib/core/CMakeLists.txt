@@ -7,5 +7,5 @@ add_library(mightysim_core
   src/text.cpp
 )
 add_library(mightysim::core ALIAS mightysim_core)
-target_include_directories(mightysim_core PUBLIC include)
+mightysim_package_library(mightysim_core)
 target_link_libraries(mightysim_core PRIVATE fmt::fmt)

@@ -12,7 +12,7 @@ add_library(mightysim_experiment
   src/trial_files.cpp
 )
 add_library(mightysim::experiment ALIAS mightysim_experiment)
-target_include_directories(mightysim_experiment PUBLIC include)
+mightysim_package_library(mightysim_experiment)
 target_link_libraries(mightysim_experiment
   PUBLIC mightysim::sim mightysim::config mightysim::pso mightysim::nn mightysim::fitness
          mightysim::world mightysim::core

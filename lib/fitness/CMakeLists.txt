@@ -11,5 +11,5 @@ add_library(mightysim_fitness
   src/robust.cpp
 )
 add_library(mightysim::fitness ALIAS mightysim_fitness)
-target_include_directories(mightysim_fitness PUBLIC include)
+mightysim_package_library(mightysim_fitness)
 target_link_libraries(mightysim_fitness PUBLIC mightysim::world mightysim::core PRIVATE fmt::fmt)

@@ -2,5 +2,5 @@
 # lockstep forward pass is the simulator's). Uses core.
 add_library(mightysim_nn src/network.cpp)
 add_library(mightysim::nn ALIAS mightysim_nn)
-target_include_directories(mightysim_nn PUBLIC include)
+mightysim_package_library(mightysim_nn)
 target_link_libraries(mightysim_nn PUBLIC mightysim::core PRIVATE fmt::fmt)

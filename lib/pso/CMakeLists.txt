@@ -1,5 +1,5 @@
 # pso: the swarm's config with its validate() and the update (global best, maximising). Uses core.
 add_library(mightysim_pso src/pso.cpp)
 add_library(mightysim::pso ALIAS mightysim_pso)
-target_include_directories(mightysim_pso PUBLIC include)
+mightysim_package_library(mightysim_pso)
 target_link_libraries(mightysim_pso PUBLIC mightysim::core PRIVATE fmt::fmt)

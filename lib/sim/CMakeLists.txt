@@ -4,7 +4,7 @@
 # robust episodes, the listing's order). Uses config, fitness, nn, world and core.
 add_library(mightysim_sim src/evaluator.cpp)
 add_library(mightysim::sim ALIAS mightysim_sim)
-target_include_directories(mightysim_sim PUBLIC include)
+mightysim_package_library(mightysim_sim)
 target_link_libraries(mightysim_sim PUBLIC mightysim::config mightysim::fitness mightysim::nn
                                            mightysim::world mightysim::core PRIVATE Eigen3::Eigen)
 # GCC 12 reports false "uninitialized" warnings inside its own AVX-512 intrinsics headers when

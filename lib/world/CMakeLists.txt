@@ -2,5 +2,5 @@
 # core.
 add_library(mightysim_world src/world.cpp)
 add_library(mightysim::world ALIAS mightysim_world)
-target_include_directories(mightysim_world PUBLIC include)
+mightysim_package_library(mightysim_world)
 target_link_libraries(mightysim_world PUBLIC mightysim::core PRIVATE fmt::fmt)
