@@ -56,3 +56,5 @@ add_subdirectory(export)
 add_subdirectory(architecture)
 # report/viewer.html in a real headless Chromium (label `browser`).
 add_subdirectory(viewer)
+# The installed CMake package, built against by a downstream project (label `package`).
+add_subdirectory(package)
