@@ -83,8 +83,10 @@ void append_run(std::string& out, const results::ResultsFolder& r,
     if (!std::isfinite(p.x) || !std::isfinite(p.y))
       throw InputError(fmt::format("{}: point {} is not finite", file.string(), i + 1));
     if (i) xs += ',', ys += ',';
-    fmt::format_to(std::back_inserter(xs), "{}", p.x);
-    fmt::format_to(std::back_inserter(ys), "{}", p.y);
+    // fmt::format, not format_to: clang's mangling of fmt 9's vformat_to differs from the
+    // GCC-built libfmt's, so the fuzz (clang) build could not link format_to.
+    xs += fmt::format("{}", p.x);
+    ys += fmt::format("{}", p.y);
     phases += p.phase == results::Phase::coverage ? 'c' : 'h';
   }
   out += with_members(meta, xs + "]" + ys + "]" + phases + "\"");
