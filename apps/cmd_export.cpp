@@ -8,8 +8,8 @@
 #include "cli_common.hpp"
 #include "commands.hpp"
 #include "mightysim/core/error.hpp"
-#include "mightysim/fitness/fitness.hpp"
 #include "mightysim/core/io.hpp"
+#include "mightysim/fitness/fitness.hpp"
 #include "mightysim/reports/iohprofiler.hpp"
 
 namespace mightysim::cli {
