@@ -9,4 +9,9 @@ target_link_libraries(mightysim_sim PUBLIC mightysim::config mightysim::fitness 
                                            mightysim::world mightysim::core PRIVATE Eigen3::Eigen)
 # GCC 12 reports false "uninitialized" warnings inside its own AVX-512 intrinsics headers when
 # Eigen's packet code is inlined (a known GCC issue); they say nothing about our code.
-set_source_files_properties(src/evaluator.cpp PROPERTIES COMPILE_OPTIONS "-Wno-maybe-uninitialized;-Wno-uninitialized")
+# -Wno-psabi: GCC notes that passing 64-byte vectors (the kernel's `Vec`) by value would change
+# the ABI without AVX-512; they never cross a library boundary. -mprefer-vector-width=512: GCC
+# vectorises loops with 256-bit registers on AVX-512 CPUs unless told otherwise; the lanes are
+# 8 doubles, one 512-bit register (a tuning choice only: the same operations, the same bits).
+set_source_files_properties(src/evaluator.cpp PROPERTIES COMPILE_OPTIONS
+  "-Wno-maybe-uninitialized;-Wno-uninitialized;-Wno-psabi;-mprefer-vector-width=512")
