@@ -67,7 +67,9 @@ struct KernelState {
   std::vector<Lane> charged;                      // [block] 1 where the charger test holds, else 0
   std::vector<Lane> mark_x, mark_y;               // [block] the point a move marks cells at
   std::vector<Lane> turn;                         // [block] the last step's heading change
-  std::vector<Lane> hidden_act;                   // scratch, [hidden]
+  // Scratch of one step: [block][hidden] activations, [block][output] outputs, [block] the
+  // move's distance and the heading before it.
+  std::vector<Lane> act, out, dist, old_heading;
 
   // Per-slot scalar state.
   std::vector<int> particle;             // which result this slot writes
@@ -79,7 +81,6 @@ struct KernelState {
   // The state each row ended in (all inputs, heading, charger flag), for carried evaluations.
   std::vector<double> end_inputs, end_heading, end_charged;
   bool noisy = false;  // some slot of this run has a noise table
-  int live = kLanes;   // lanes of the block being stepped that are in use
   // Skip the exact repeats of a lane's last move (off while recording a path or with noise).
   bool skip_repeats = true;
 
@@ -99,7 +100,6 @@ struct KernelState {
     sin_whisker = std::sin(model.robot.whisker_angle);
     whisker_reach = model.robot.whisker_length * (1 + 1e-9) +
                     1e-9 * (1 + model.world.width + model.world.height);
-    hidden_act.resize(hidden);
     max_moves = std::visit([](const auto& t) { return t.max_moves(); }, task);
   }
   explicit KernelState(const ModelConfig& model)
@@ -198,8 +198,11 @@ struct KernelState {
     prev_in.assign(static_cast<std::size_t>(blocks) * inputs, Lane::Zero());
     w_ih.assign(static_cast<std::size_t>(blocks) * inputs * hidden, Lane::Zero());
     w_ho.assign(static_cast<std::size_t>(blocks) * hidden * NetworkShape::kOutputs, Lane::Zero());
-    for (auto* v : {&x, &y, &heading, &cos_h, &sin_h, &charged, &mark_x, &mark_y, &turn})
+    for (auto* v :
+         {&x, &y, &heading, &cos_h, &sin_h, &charged, &mark_x, &mark_y, &turn, &dist, &old_heading})
       v->assign(blocks, Lane::Zero());
+    act.assign(static_cast<std::size_t>(blocks) * hidden, Lane::Zero());
+    out.assign(static_cast<std::size_t>(blocks) * NetworkShape::kOutputs, Lane::Zero());
     const std::size_t slots = static_cast<std::size_t>(blocks) * kLanes;
     particle.assign(slots, -1);
     noise.assign(slots, nullptr);
@@ -253,7 +256,7 @@ struct KernelState {
 
   // Sensors before the first step: computed at the start pose, or all off (listing).
   void initial_sensors(int b) {
-    heading_vector(b);
+    heading_vector(b, kLanes);
     if (config.robot.initial_sensors == InitialSensors::computed) {
       const double* px = x[b].data();
       const double* py = y[b].data();
@@ -263,7 +266,7 @@ struct KernelState {
           for (const Rect& o : config.world.obstacles)
             if (o.contains(px[k], py[k])) charged[b][k] = 0.0;
       }
-      sense(b);
+      sense(b, kLanes);
       return;
     }
     Lane* lane_in = &in[static_cast<std::size_t>(b) * inputs];
@@ -273,46 +276,39 @@ struct KernelState {
     lane_in[kIr] = Lane::Constant(config.network.ir_input == IrInput::zero ? 0.0 : -1.0);
   }
 
-  // cos and sin of the block's headings.
-  void heading_vector(int b) {
+  // cos and sin of the block's headings (libm: of its first `lanes` lanes, the ones in use).
+  void heading_vector(int b, int lanes) {
     if (config.numerics.math == MathMode::vector) {
       sincos_vector(heading[b], sin_h[b], cos_h[b]);
       return;
     }
-    for (int k = 0; k < live; ++k) {
+    for (int k = 0; k < lanes; ++k) {
       cos_h[b][k] = std::cos(heading[b][k]);
       sin_h[b][k] = std::sin(heading[b][k]);
     }
   }
 
   // Whiskers and IR input of a block at its current pose (heading vector and charger flag
-  // already computed).
-  void sense(int b) {
-    const double* c = cos_h[b].data();
-    const double* s = sin_h[b].data();
-    const double* px = x[b].data();
-    const double* py = y[b].data();
+  // already computed); `lanes` of its lanes are in use.
+  void sense(int b, int lanes) {
+    const Vec px = vec(x[b]), py = vec(y[b]);
     const double length = config.robot.whisker_length;
     Lane* lane_in = &in[static_cast<std::size_t>(b) * inputs];
-    double left_x[kLanes], left_y[kLanes], right_x[kLanes], right_y[kLanes];
+    Vec left_x, left_y, right_x, right_y;
     if (config.robot.whiskers == WhiskerSides::text) {
       // The robot's own left is counter-clockwise: heading + angle, one rotation of the heading.
-      for (int k = 0; k < kLanes; ++k) {
-        left_x[k] = px[k] + length * (c[k] * cos_whisker - s[k] * sin_whisker);
-        left_y[k] = py[k] + length * (s[k] * cos_whisker + c[k] * sin_whisker);
-        right_x[k] = px[k] + length * (c[k] * cos_whisker + s[k] * sin_whisker);
-        right_y[k] = py[k] + length * (s[k] * cos_whisker - c[k] * sin_whisker);
-      }
+      const Vec c = vec(cos_h[b]), s = vec(sin_h[b]);
+      left_x = px + length * (c * cos_whisker - s * sin_whisker);
+      left_y = py + length * (s * cos_whisker + c * sin_whisker);
+      right_x = px + length * (c * cos_whisker + s * sin_whisker);
+      right_y = py + length * (s * cos_whisker - c * sin_whisker);
     } else {
       // Listing: the fourth input ("lsw") looks at heading - angle, the fifth at heading +
       // angle, each angle wrapped by the heading rule and taken through cos and sin itself.
       const double angle = config.robot.whisker_angle;
-      for (int k = 0; k < kLanes; ++k) {
-        if (k >= live) {  // stale lanes of a part-filled block: no libm calls
-          left_x[k] = right_x[k] = px[k];
-          left_y[k] = right_y[k] = py[k];
-          continue;
-        }
+      left_x = right_x = px;  // stale lanes of a part-filled block: no libm calls
+      left_y = right_y = py;
+      for (int k = 0; k < lanes; ++k) {
         const double first = wrap_angle(heading[b][k] - angle);
         const double second = wrap_angle(heading[b][k] + angle);
         left_x[k] = px[k] + length * cosine(first);
@@ -321,15 +317,12 @@ struct KernelState {
         right_y[k] = py[k] + length * sine(second);
       }
     }
-    touching(left_x, left_y, lane_in[kLeftWhisker].data());
-    touching(right_x, right_y, lane_in[kRightWhisker].data());
-    double* ir = lane_in[kIr].data();
-    const double* flag = charged[b].data();
-    if (config.network.ir_input == IrInput::zero) {
-      for (int k = 0; k < kLanes; ++k) ir[k] = 0.0;
-    } else {
-      for (int k = 0; k < kLanes; ++k) ir[k] = flag[k] > 0.0 ? 1.0 : -1.0;
-    }
+    store(lane_in[kLeftWhisker], touching(left_x, left_y));
+    store(lane_in[kRightWhisker], touching(right_x, right_y));
+    if (config.network.ir_input == IrInput::zero)
+      store(lane_in[kIr], splat(0.0));
+    else
+      store(lane_in[kIr], vec(charged[b]) > 0.0 ? splat(1.0) : splat(-1.0));
   }
 
   double cosine(double a) const {
@@ -346,18 +339,13 @@ struct KernelState {
   }
 
   // +1 where a whisker point is outside the world (strictly) or inside an obstacle (closed).
-  void touching(const double* px, const double* py, double* out) const {
-    // Locals, so the compiler knows no store in the loops changes them and vectorises.
+  Vec touching(const Vec& px, const Vec& py) const {
     const double width = config.world.width, height = config.world.height;
-    double hit[kLanes];
-    for (int k = 0; k < kLanes; ++k)
-      hit[k] = (px[k] < 0.0 || px[k] > width || py[k] < 0.0 || py[k] > height) ? 1.0 : -1.0;
-    for (const Rect& o : config.world.obstacles) {
-      const double x0 = o.x0, x1 = o.x1, y0 = o.y0, y1 = o.y1;
-      for (int k = 0; k < kLanes; ++k)
-        hit[k] = (px[k] >= x0 && px[k] <= x1 && py[k] >= y0 && py[k] <= y1) ? 1.0 : hit[k];
-    }
-    for (int k = 0; k < kLanes; ++k) out[k] = hit[k];
+    const Mask outside = (px < 0.0) | (px > width) | (py < 0.0) | (py > height);
+    Vec hit = outside ? splat(1.0) : splat(-1.0);
+    for (const Rect& o : config.world.obstacles)
+      hit = ((px >= o.x0) & (px <= o.x1) & (py >= o.y0) & (py <= o.y1)) ? splat(1.0) : hit;
+    return hit;
   }
 
   // The input sums of hidden units h .. h + kUnits - 1 of a block, each in input order, kept in
@@ -386,60 +374,88 @@ struct KernelState {
       for (int k = 0; k < kLanes; ++k) act[(h + u) * kLanes + k] = acc[u][k];
   }
 
-  // The network's outputs for one block: hidden units first, all of them side by side (each
-  // sum in input order), so the sums and the logistic functions are independent SIMD streams.
+  // The lanes of block b in use when `active` slots are.
+  static int lanes_of(int b, int active) { return std::min(kLanes, active - b * kLanes); }
+
+  // The logistic function of the `per_block` lanes of each of blocks 0 .. nb - 1, in place.
   template <MathMode kMath>
-  void forward(int b, Lane& out0, Lane& out1) {
-    const Lane* lane_in = &in[static_cast<std::size_t>(b) * inputs];
-    const double* wi = w_ih[static_cast<std::size_t>(b) * inputs * hidden].data();
-    const double* wo = w_ho[static_cast<std::size_t>(b) * hidden * NetworkShape::kOutputs].data();
-    double* act = hidden_act[0].data();
-    const int count = hidden * kLanes;
-    int h = 0;
-    for (; h + 7 <= hidden; h += 7) hidden_sums<kMath, 7>(lane_in, wi, act, h);
-    for (; h + 4 <= hidden; h += 4) hidden_sums<kMath, 4>(lane_in, wi, act, h);
-    for (; h < hidden; ++h) hidden_sums<kMath, 1>(lane_in, wi, act, h);
-    if constexpr (kMath == MathMode::vector)
-      sigmoid_vector(act, act, count);
-    else
-      sigmoid_libm(act, act, count, live);
-    double o0[kLanes], o1[kLanes];
-    for (int k = 0; k < kLanes; ++k) {
-      o0[k] = wo[k] * act[k];
-      o1[k] = wo[kLanes + k] * act[k];
-    }
-    for (int h = 1; h < hidden; ++h) {
-      const double* a = act + h * kLanes;
-      const double* w0 = wo + (2 * h) * kLanes;
-      const double* w1 = wo + (2 * h + 1) * kLanes;
-      for (int k = 0; k < kLanes; ++k) {
-        if constexpr (kMath == MathMode::vector) {
-          o0[k] = mul_add(w0[k], a[k], o0[k]);
-          o1[k] = mul_add(w1[k], a[k], o1[k]);
-        } else {
-          o0[k] += w0[k] * a[k];
-          o1[k] += w1[k] * a[k];
-        }
-      }
-    }
+  void logistic(Lane* v, int per_block, int nb, int active) const {
     if constexpr (kMath == MathMode::vector) {
-      sigmoid_vector(o0, out0.data(), kLanes);
-      sigmoid_vector(o1, out1.data(), kLanes);
+      sigmoid_vector(v[0].data(), v[0].data(), nb * per_block * kLanes);
     } else {
-      sigmoid_libm(o0, out0.data(), kLanes, live);
-      sigmoid_libm(o1, out1.data(), kLanes, live);
+      for (int b = 0; b < nb; ++b) {
+        double* first = v[static_cast<std::size_t>(b) * per_block].data();
+        sigmoid_libm(first, first, per_block * kLanes, lanes_of(b, active));
+      }
     }
   }
 
-  // Network forward, delay lines, kinematics and sensors for one block.
-  void step_block(int b) {
-    Lane* lane_in = &in[static_cast<std::size_t>(b) * inputs];
-    std::copy_n(lane_in, inputs, &prev_in[static_cast<std::size_t>(b) * inputs]);
-    Lane out0, out1;
+  // The network's outputs (`out`) of blocks 0 .. nb - 1, one stage at a time over all of them:
+  // the hidden sums (each in input order), the logistic function of every hidden unit, the
+  // output sums, their logistic function. A block alone is a chain of dependent steps; the
+  // blocks are independent, so each stage is a stream of independent SIMD work.
+  template <MathMode kMath>
+  void network(int nb, int active) {
+    const std::size_t n_ih = static_cast<std::size_t>(inputs) * hidden;
+    const std::size_t n_ho = static_cast<std::size_t>(hidden) * NetworkShape::kOutputs;
+    for (int b = 0; b < nb; ++b) {
+      const Lane* lane_in = &in[static_cast<std::size_t>(b) * inputs];
+      const double* wi = w_ih[b * n_ih].data();
+      double* a = act[static_cast<std::size_t>(b) * hidden].data();
+      int h = 0;
+      for (; h + 7 <= hidden; h += 7) hidden_sums<kMath, 7>(lane_in, wi, a, h);
+      for (; h + 4 <= hidden; h += 4) hidden_sums<kMath, 4>(lane_in, wi, a, h);
+      for (; h < hidden; ++h) hidden_sums<kMath, 1>(lane_in, wi, a, h);
+    }
+    logistic<kMath>(act.data(), hidden, nb, active);
+    for (int b = 0; b < nb; ++b) {
+      const Lane* a = &act[static_cast<std::size_t>(b) * hidden];
+      const Lane* wo = &w_ho[b * n_ho];  // [hidden][output]
+      Vec o0 = vec(wo[0]) * vec(a[0]), o1 = vec(wo[1]) * vec(a[0]);
+      for (int h = 1; h < hidden; ++h) {
+        const Vec ah = vec(a[h]);
+        if constexpr (kMath == MathMode::vector) {
+          o0 = mul_add(vec(wo[2 * h]), ah, o0);
+          o1 = mul_add(vec(wo[2 * h + 1]), ah, o1);
+        } else {
+          o0 += vec(wo[2 * h]) * ah;
+          o1 += vec(wo[2 * h + 1]) * ah;
+        }
+      }
+      store(out[2 * static_cast<std::size_t>(b)], o0);
+      store(out[2 * static_cast<std::size_t>(b) + 1], o1);
+    }
+    logistic<kMath>(out.data(), NetworkShape::kOutputs, nb, active);
+  }
+
+  // One move of every active lane: the network, then delay lines, kinematics, sensors and the
+  // repeat test, each stage over all blocks (see network()).
+  void step_blocks(int active) {
+    const int nb = (active + kLanes - 1) / kLanes;
+    const std::size_t n_in = static_cast<std::size_t>(nb) * inputs;
+    std::copy_n(in.begin(), n_in, prev_in.begin());
     if (config.numerics.math == MathMode::vector)
-      forward<MathMode::vector>(b, out0, out1);
+      network<MathMode::vector>(nb, active);
     else
-      forward<MathMode::libm>(b, out0, out1);
+      network<MathMode::libm>(nb, active);
+    for (int b = 0; b < nb; ++b) kinematics(b, lanes_of(b, active));
+    for (int b = 0; b < nb; ++b) sense(b, lanes_of(b, active));
+    const bool before_clamp = config.world.coverage_point == CoveragePoint::before_clamp;
+    for (int b = 0; b < nb; ++b) {
+      if (noisy)
+        apply_sensor_noise(b);
+      else if (skip_repeats)
+        detect_repeats(b);
+      cells.prepare(b, (before_clamp ? mark_x : x)[b].data(),
+                    (before_clamp ? mark_y : y)[b].data());
+    }
+  }
+
+  // Delay lines, wheel commands, the turn and the move of block b (its outputs computed).
+  void kinematics(int b, int lanes) {
+    Lane* lane_in = &in[static_cast<std::size_t>(b) * inputs];
+    const Lane& out0 = out[2 * static_cast<std::size_t>(b)];
+    const Lane& out1 = out[2 * static_cast<std::size_t>(b) + 1];
     // Delay lines hold the sigmoid outputs, most recent first.
     if (config.network.delay_lines == DelayLines::text) {
       for (int d = shape.delay - 1; d >= 1; --d) {
@@ -458,90 +474,62 @@ struct KernelState {
     }
 
     // Kinematics (text): turn first, then move by the slower wheel when both wheels agree.
-    Lane left = 2.0 * out0 - 1.0;
-    Lane right = 2.0 * out1 - 1.0;
+    Vec left = 2.0 * vec(out0) - 1.0;
+    Vec right = 2.0 * vec(out1) - 1.0;
     if (noisy) apply_motor_noise(b, left, right);
-    turn[b] = (right - left) / config.robot.wheelbase;
+    const Vec step = (right - left) / config.robot.wheelbase;
+    store(turn[b], step);
     Lane h = heading[b] + turn[b];
     const double two_pi = 2 * config.robot.pi;
-    double dist[kLanes];
     if (config.robot.heading_wrap == HeadingWrap::wrap) {
       h = h - two_pi * (h * (1.0 / two_pi)).floor();
-      for (int k = 0; k < kLanes; ++k) h[k] = h[k] >= two_pi ? h[k] - two_pi : h[k];
+      const Vec hv = vec(h);
+      store(h, hv >= two_pi ? hv - two_pi : hv);
     } else {
       for (int k = 0; k < kLanes; ++k) h[k] = wrap_angle(h[k]);
     }
-    const bool faster = config.robot.reverse == ReverseRule::faster;
-    for (int k = 0; k < kLanes; ++k) {
-      const double l = left[k], r = right[k];
-      const double back = faster ? (l < r ? l : r) : (l > r ? l : r);
-      dist[k] = (l > 0.0 && r > 0.0) ? (l < r ? l : r) : (l < 0.0 && r < 0.0) ? back : 0.0;
-    }
-    const Lane old_heading = heading[b];
+    const Vec lower = left < right ? left : right, higher = left > right ? left : right;
+    const Vec back = config.robot.reverse == ReverseRule::faster ? lower : higher;
+    const Vec distance = ((left > 0.0) & (right > 0.0))   ? lower
+                         : ((left < 0.0) & (right < 0.0)) ? back
+                                                          : splat(0.0);
+    store(dist[b], distance);
+    old_heading[b] = heading[b];
     heading[b] = h;
-    heading_vector(b);
-    const double* c = cos_h[b].data();
-    const double* s = sin_h[b].data();
-    double* px = x[b].data();
-    double* py = y[b].data();
+    heading_vector(b, lanes);
+    const Vec c = vec(cos_h[b]), s = vec(sin_h[b]);
+    const Vec px = vec(x[b]), py = vec(y[b]);
     const WorldConfig& w = config.world;
     const double width = w.width, height = w.height;
-    double nx[kLanes], ny[kLanes];
-    for (int k = 0; k < kLanes; ++k) {
-      const double tx = px[k] + dist[k] * c[k], ty = py[k] + dist[k] * s[k];
-      nx[k] = tx < 0.0 ? 0.0 : (tx > width ? width : tx);
-      ny[k] = ty < 0.0 ? 0.0 : (ty > height ? height : ty);
-    }
+    const Vec tx = px + distance * c, ty = py + distance * s;
+    Vec nx = tx < 0.0 ? splat(0.0) : (tx > width ? splat(width) : tx);
+    Vec ny = ty < 0.0 ? splat(0.0) : (ty > height ? splat(height) : ty);
     // The proposed point, before any obstacle: the listing marks cells and finds its region here.
-    double* mx = mark_x[b].data();
-    double* my = mark_y[b].data();
-    bool in_obstacle[kLanes];
-    for (int k = 0; k < kLanes; ++k) {
-      mx[k] = nx[k];
-      my[k] = ny[k];
-      in_obstacle[k] = false;
-    }
+    const Vec mx = nx, my = ny;
+    store(mark_x[b], mx);
+    store(mark_y[b], my);
+    Mask in_obstacle{};  // all lanes false
     // An obstacle clamps each coordinate to the side the current position lies on (listing).
     for (const Rect& o : w.obstacles) {
-      const double x0 = o.x0, x1 = o.x1, y0 = o.y0, y1 = o.y1;
-      for (int k = 0; k < kLanes; ++k) {
-        const bool inside = nx[k] >= x0 && nx[k] <= x1 && ny[k] >= y0 && ny[k] <= y1;
-        double cx = nx[k], cy = ny[k];
-        cx = px[k] <= x0 ? x0 : cx;
-        cx = px[k] >= x1 ? x1 : cx;
-        cy = py[k] <= y0 ? y0 : cy;
-        cy = py[k] >= y1 ? y1 : cy;
-        nx[k] = inside ? cx : nx[k];
-        ny[k] = inside ? cy : ny[k];
-        in_obstacle[k] = in_obstacle[k] || inside;
-      }
+      const Mask inside = (nx >= o.x0) & (nx <= o.x1) & (ny >= o.y0) & (ny <= o.y1);
+      Vec cx = px <= o.x0 ? splat(o.x0) : nx;
+      cx = px >= o.x1 ? splat(o.x1) : cx;
+      Vec cy = py <= o.y0 ? splat(o.y0) : ny;
+      cy = py >= o.y1 ? splat(o.y1) : cy;
+      nx = inside ? cx : nx;
+      ny = inside ? cy : ny;
+      in_obstacle |= inside;
     }
     const Rect& ch = w.charger;
-    const double cx0 = ch.x0, cx1 = ch.x1, cy0 = ch.y0, cy1 = ch.y1;
-    double* flag = charged[b].data();
-    if (w.charger_test == ChargerTest::centre) {
-      for (int k = 0; k < kLanes; ++k)
-        flag[k] = (nx[k] >= cx0 && nx[k] <= cx1 && ny[k] >= cy0 && ny[k] <= cy1) ? 1.0 : 0.0;
-    } else {
-      for (int k = 0; k < kLanes; ++k)
-        flag[k] = (!in_obstacle[k] && mx[k] >= cx0 && mx[k] <= cx1 && my[k] >= cy0 && my[k] <= cy1)
-                      ? 1.0
-                      : 0.0;
-    }
-    double* dx = lane_in[kDx].data();
-    double* dy = lane_in[kDy].data();
-    for (int k = 0; k < kLanes; ++k) {
-      dx[k] = nx[k] - px[k];
-      dy[k] = ny[k] - py[k];
-      px[k] = nx[k];
-      py[k] = ny[k];
-    }
-    sense(b);
-    if (noisy) {
-      apply_sensor_noise(b);
-      return;
-    }
-    if (skip_repeats) detect_repeats(b, dist, old_heading);
+    const Mask in_charger =
+        w.charger_test == ChargerTest::centre
+            ? (nx >= ch.x0) & (nx <= ch.x1) & (ny >= ch.y0) & (ny <= ch.y1)
+            : ~in_obstacle & (mx >= ch.x0) & (mx <= ch.x1) & (my >= ch.y0) & (my <= ch.y1);
+    store(charged[b], in_charger ? splat(1.0) : splat(0.0));
+    store(lane_in[kDx], nx - px);
+    store(lane_in[kDy], ny - py);
+    store(x[b], nx);
+    store(y[b], ny);
   }
 
   // Which lanes of a block will repeat their last move exactly, as long as the fitness task
@@ -551,35 +539,29 @@ struct KernelState {
   // step is the same. A lane spins in free space when it turns in place (distance 0) farther
   // than a whisker's reach from every wall and obstacle: only its heading changes, and no
   // whisker can touch whatever the heading.
-  void detect_repeats(int b, const double* dist, const Lane& old_heading) {
+  void detect_repeats(int b) {
     const Lane* now = &in[static_cast<std::size_t>(b) * inputs];
     const Lane* before = &prev_in[static_cast<std::size_t>(b) * inputs];
-    bool same[kLanes], fixed[kLanes], free[kLanes];
-    for (int k = 0; k < kLanes; ++k) same[k] = fixed[k] = true;
-    for (int i = kDx; i < inputs; ++i) same_bits(now[i], before[i], same);
-    same_bits(heading[b], old_heading, fixed);
-    const double* px = x[b].data();
-    const double* py = y[b].data();
-    const double* dx = now[kDx].data();
-    const double* dy = now[kDy].data();
+    Mask same = same_bits(vec(now[kDx]), vec(before[kDx]));
+    for (int i = kDx + 1; i < inputs; ++i) same &= same_bits(vec(now[i]), vec(before[i]));
+    const Mask fixed = same_bits(vec(heading[b]), vec(old_heading[b]));
+    const Vec px = vec(x[b]), py = vec(y[b]);
     const double reach = whisker_reach;
     const double width = config.world.width, height = config.world.height;
-    for (int k = 0; k < kLanes; ++k)
-      free[k] = px[k] - reach >= 0.0 && px[k] + reach <= width && py[k] - reach >= 0.0 &&
-                py[k] + reach <= height;
+    Mask free =
+        (px - reach >= 0.0) & (px + reach <= width) & (py - reach >= 0.0) & (py + reach <= height);
     for (const Rect& o : config.world.obstacles) {
       const double x0 = o.x0 - reach, x1 = o.x1 + reach, y0 = o.y0 - reach, y1 = o.y1 + reach;
-      for (int k = 0; k < kLanes; ++k)
-        free[k] = free[k] && (px[k] < x0 || px[k] > x1 || py[k] < y0 || py[k] > y1);
+      free &= (px < x0) | (px > x1) | (py < y0) | (py > y1);
     }
-    std::uint8_t* out = &repeat[static_cast<std::size_t>(b) * kLanes];
-    for (int k = 0; k < kLanes; ++k) {
-      const bool still = same[k] && dx[k] == 0.0 && dy[k] == 0.0;
-      out[k] = !still                        ? kChanging
-               : fixed[k]                    ? kFixedPoint
-               : (dist[k] == 0.0 && free[k]) ? kSpinInFreeSpace
-                                             : kChanging;
-    }
+    const Mask still = same & (vec(now[kDx]) == 0.0) & (vec(now[kDy]) == 0.0);
+    const Mask spin = free & (vec(dist[b]) == 0.0);
+    std::uint8_t* out_repeat = &repeat[static_cast<std::size_t>(b) * kLanes];
+    for (int k = 0; k < kLanes; ++k)
+      out_repeat[k] = !still[k]  ? kChanging
+                      : fixed[k] ? kFixedPoint
+                      : spin[k]  ? kSpinInFreeSpace
+                                 : kChanging;
   }
 
   // The heading after `moves` more turns of the lane's last turn, by the kernel's own rule.
@@ -606,7 +588,7 @@ struct KernelState {
     return table;
   }
 
-  void apply_motor_noise(int b, Lane& left, Lane& right) const {
+  void apply_motor_noise(int b, Vec& left, Vec& right) const {
     for (int k = 0; k < kLanes; ++k) {
       int t = 0;
       const NoiseTable* table = noise_of(b * kLanes + k, t);
@@ -802,12 +784,7 @@ struct KernelState {
     end_charged.resize(count);
     int active = count;
     while (active > 0) {
-      const int active_blocks = (active + kLanes - 1) / kLanes;
-      for (int b = 0; b < active_blocks; ++b) {
-        live = std::min(kLanes, active - b * kLanes);
-        step_block(b);
-      }
-      live = kLanes;
+      step_blocks(active);
       for (int slot = active - 1; slot >= 0; --slot) {
         const bool done = after_move(task, slot);
         if constexpr (kRecord) path->push_back({x[0][0], y[0][0], task.phase(0)});

@@ -2,6 +2,7 @@
 // Lane math of the lockstep kernel (private to lib/sim): the SIMD lane type and the vectorised
 // sin, cos and logistic function. Header-only, so the kernel's one translation unit inlines it.
 #include <Eigen/Core>
+#include <bit>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -13,6 +14,32 @@ constexpr int kLanes = 8;
 using Lane = Eigen::Array<double, kLanes, 1>;
 
 constexpr double kTwoPi = 2 * std::numbers::pi;
+
+// The lane type of the kernel's element-wise code, a GCC/Clang vector: every operation is one
+// SIMD instruction on all lanes (one AVX-512 register, or two AVX or four SSE ones), a
+// comparison gives a lane mask (all bits set where it holds) and `mask ? a : b` picks lane by
+// lane, without branches. These are the IEEE operations of scalar code applied lane by lane,
+// so they give the same bits. Lanes are stored as `Lane` and loaded into registers as `Vec`.
+using Vec = double __attribute__((vector_size(kLanes * sizeof(double))));
+using Mask = std::int64_t __attribute__((vector_size(kLanes * sizeof(double))));
+
+inline Vec vec(const Lane& lane) {
+  Vec v;
+  std::memcpy(&v, lane.data(), sizeof v);
+  return v;
+}
+inline void store(Lane& lane, const Vec& v) {
+  std::memcpy(lane.data(), &v, sizeof v);
+}
+inline Vec splat(double value) {
+  Vec v;
+  for (int k = 0; k < kLanes; ++k) v[k] = value;
+  return v;
+}
+// The lanes whose bits are equal (+0 and -0 differ): a repeat must be exact.
+inline Mask same_bits(const Vec& a, const Vec& b) {
+  return std::bit_cast<Mask>(a) == std::bit_cast<Mask>(b);
+}
 
 // sin and cos of x in [0, 2*pi), vectorised: Cody-Waite reduction to r in [-pi/4, pi/4] by the
 // nearest multiple of pi/2, then the Cephes minimax polynomials (about 1 ulp). Eigen 3.4 has
@@ -61,6 +88,11 @@ inline void sincos_vector(const Lane& x, Lane& sin_out, Lane& cos_out) {
 // `portable` preset) calls the C library's fma, slower but bit-identical.
 inline double mul_add(double a, double b, double c) {
   return std::fma(a, b, c);
+}
+inline Vec mul_add(const Vec& a, const Vec& b, const Vec& c) {
+  Vec r;
+  for (int k = 0; k < kLanes; ++k) r[k] = std::fma(a[k], b[k], c[k]);
+  return r;
 }
 
 // The logistic function 1 / (1 + exp(-x)) of `count` values without libm: exp(t) = 2^n exp(r)
@@ -114,14 +146,6 @@ inline void sigmoid_libm(const double* in, double* result, int count, int lanes)
     for (int k = 0; k < lanes; ++k) result[base + k] = 1.0 / (1.0 + std::exp(-in[base + k]));
     for (int k = lanes; k < kLanes; ++k) result[base + k] = 0.5;
   }
-}
-
-// Bitwise equality of two lanes, lane by lane (+0 and -0 differ): a repeat must be exact.
-inline void same_bits(const Lane& a, const Lane& b, bool* same) {
-  std::uint64_t ua[kLanes], ub[kLanes];
-  std::memcpy(ua, a.data(), sizeof ua);
-  std::memcpy(ub, b.data(), sizeof ub);
-  for (int k = 0; k < kLanes; ++k) same[k] = same[k] && ua[k] == ub[k];
 }
 
 }  // namespace mightysim::detail
