@@ -66,6 +66,20 @@ struct CoverageMap {
       }
     return added;
   }
+  // Whether every cell of the slot's prepared point is marked already (so mark() adds none).
+  bool all_marked(int slot) const {
+    const std::uint64_t* b = &visited[static_cast<std::size_t>(slot) * words_per_lane];
+    const auto marked = [&](int r, int c) {
+      const int index = r * columns + c;
+      return (b[index >> 6] >> (index & 63) & 1) != 0;
+    };
+    const int c0 = col0[slot], c1 = col1[slot], r0 = row0[slot], r1 = row1[slot];
+    if (c0 == c1 && r0 == r1) return marked(r0, c0);  // inside one cell: the usual case
+    bool all = true;
+    for (int r = r0; r <= r1; ++r)
+      for (int c = c0; c <= c1; ++c) all = all && marked(r, c);
+    return all;
+  }
   void clear(int slot) { std::fill_n(bits(slot), words_per_lane, 0); }
   void move_slot(int from, int to) { std::copy_n(bits(from), words_per_lane, bits(to)); }
 };

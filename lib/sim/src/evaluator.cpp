@@ -14,6 +14,7 @@
 
 #include <Eigen/Core>
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -75,7 +76,12 @@ struct KernelState {
   std::vector<int> particle;             // which result this slot writes
   std::vector<const NoiseTable*> noise;  // robust episodes only
   std::vector<int> tick;                 // moves made in this evaluation
-  std::vector<std::uint8_t> repeat;      // [slot] Repeat of the last move
+  // Quiet moves (see quiet()): how many more the task allows, under which charger flag, and
+  // how many were made since the task last saw a move (it counts them in one skip_moves call).
+  std::vector<int> quiet_left, quiet_made;
+  std::vector<std::uint8_t> quiet_charged;
+  std::vector<unsigned> busy;        // [block] a bit per lane whose move the task sees this step
+  std::vector<std::uint8_t> repeat;  // [slot] Repeat of the last move
   CoverageMap cells;
   EpisodeTask task;  // the fitness function's bookkeeping
   // The state each row ended in (all inputs, heading, charger flag), for carried evaluations.
@@ -83,6 +89,8 @@ struct KernelState {
   bool noisy = false;  // some slot of this run has a noise table
   // Skip the exact repeats of a lane's last move (off while recording a path or with noise).
   bool skip_repeats = true;
+  // Count quiet moves without the task (off while recording a path: each move's phase is asked).
+  bool quiet_moves = true;
 
   // The robust wrapper's protocol (fitness.function = robust).
   std::optional<RobustProtocol> robust;
@@ -208,6 +216,10 @@ struct KernelState {
     noise.assign(slots, nullptr);
     tick.assign(slots, 0);
     repeat.assign(slots, kChanging);
+    quiet_left.assign(slots, 0);
+    quiet_made.assign(slots, 0);
+    quiet_charged.assign(slots, 0);
+    busy.assign(blocks, 0);
     cells.resize(slots);
     std::visit([&](auto& t) { t.resize(static_cast<int>(slots)); }, task);
   }
@@ -233,6 +245,7 @@ struct KernelState {
     noise[slot] = setup.noise;
     tick[slot] = 0;
     repeat[slot] = kChanging;
+    quiet_left[slot] = quiet_made[slot] = 0;
     std::visit(
         [&](auto& t) {
           t.start(slot);
@@ -448,6 +461,7 @@ struct KernelState {
         detect_repeats(b);
       cells.prepare(b, (before_clamp ? mark_x : x)[b].data(),
                     (before_clamp ? mark_y : y)[b].data());
+      busy[b] = count_quiet(b, lanes_of(b, active));
     }
   }
 
@@ -635,18 +649,56 @@ struct KernelState {
     }
     move.charged = charged[b][k] > 0;
     ++tick[slot];
+    if (quiet_made[slot] > 0) {
+      task.skip_moves(slot, quiet_made[slot]);
+      quiet_made[slot] = 0;
+    }
+    quiet_left[slot] = 0;
     const bool done = task.after_move(slot, move, cells);
     const double battery = task.battery_input(slot);
     in[static_cast<std::size_t>(b) * inputs + kBattery][k] = battery;
-    if (done || repeat[slot] == kChanging) return done;
-    if (battery != prev_in[static_cast<std::size_t>(b) * inputs + kBattery][k]) return false;
+    if (done) return true;
     const int moves = task.idle_moves(slot, move.charged);
     if (moves == 0) return false;
-    if (repeat[slot] == kSpinInFreeSpace)
-      heading[b][k] = advance_heading(heading[b][k], turn[b][k], moves);
-    tick[slot] += moves;
-    task.skip_moves(slot, moves);
+    if (repeat[slot] != kChanging &&
+        battery == prev_in[static_cast<std::size_t>(b) * inputs + kBattery][k]) {
+      if (repeat[slot] == kSpinInFreeSpace)
+        heading[b][k] = advance_heading(heading[b][k], turn[b][k], moves);
+      tick[slot] += moves;
+      task.skip_moves(slot, moves);
+      return false;
+    }
+    if (quiet_moves) {
+      quiet_left[slot] = moves;
+      quiet_charged[slot] = move.charged;
+    }
     return false;
+  }
+
+  // A quiet move leaves the task's state unchanged but for its step count (idle_moves): it
+  // marks no new cell, keeps the charger flag, and the task allows more of them. The kernel
+  // only counts it and hands the count over before the task's next move (skip_moves). Exact
+  // repeats go the task's way, which skips them all at once. Counts block b's quiet moves and
+  // returns a bit for each of its `lanes` lanes whose move the task must see.
+  unsigned count_quiet(int b, int lanes) {
+    const std::size_t first = static_cast<std::size_t>(b) * kLanes;
+    int* left = &quiet_left[first];
+    int* made = &quiet_made[first];
+    int* moves = &tick[first];
+    const std::uint8_t* repeats = &repeat[first];
+    const std::uint8_t* flag_then = &quiet_charged[first];
+    const double* flag = charged[b].data();
+    unsigned seen = 0;
+    for (int k = 0; k < lanes; ++k) {
+      const bool quiet =
+          (left[k] > 0) & (repeats[k] == kChanging) & ((flag[k] > 0) == (flag_then[k] != 0)) &&
+          cells.all_marked(static_cast<int>(first) + k);
+      left[k] -= quiet;
+      made[k] += quiet;
+      moves[k] += quiet;
+      seen |= unsigned{!quiet} << k;
+    }
+    return seen;
   }
 
   // Moves slot `from` into slot `to` (both state and weights).
@@ -667,6 +719,9 @@ struct KernelState {
     noise[to] = noise[from];
     tick[to] = tick[from];
     repeat[to] = repeat[from];
+    quiet_left[to] = quiet_left[from];
+    quiet_made[to] = quiet_made[from];
+    quiet_charged[to] = quiet_charged[from];
     std::visit([&](auto& t) { t.move_slot(from, to); }, task);
     cells.move_slot(from, to);
   }
@@ -772,6 +827,7 @@ struct KernelState {
     // A recorded path has one point per move, so it takes every move; with noise no two moves
     // are the same.
     skip_repeats = !kRecord && !noisy;
+    quiet_moves = !kRecord;
     for (int b = 0; b < blocks; ++b) initial_sensors(b);
     for (int p = 0; p < count && !setups.empty(); ++p) {
       if (!setups[p].carried_inputs) continue;
@@ -785,15 +841,21 @@ struct KernelState {
     int active = count;
     while (active > 0) {
       step_blocks(active);
-      for (int slot = active - 1; slot >= 0; --slot) {
-        const bool done = after_move(task, slot);
-        if constexpr (kRecord) path->push_back({x[0][0], y[0][0], task.phase(0)});
-        if (!done) continue;
-        results[particle[slot]] = task.result(slot);
-        capture_end(slot);
-        --active;
-        if (slot != active) move_slot(active, slot);
-      }
+      // The task sees the other moves, from the last slot down: a finished slot takes the last
+      // active one, which has made its move already.
+      for (int b = (active - 1) / kLanes; b >= 0; --b)
+        for (unsigned lanes = busy[b]; lanes != 0;) {
+          const int k = std::bit_width(lanes) - 1;
+          lanes &= ~(1u << k);
+          const int slot = b * kLanes + k;
+          const bool done = after_move(task, slot);
+          if constexpr (kRecord) path->push_back({x[0][0], y[0][0], task.phase(0)});
+          if (!done) continue;
+          results[particle[slot]] = task.result(slot);
+          capture_end(slot);
+          --active;
+          if (slot != active) move_slot(active, slot);
+        }
     }
   }
 };
