@@ -48,7 +48,19 @@ struct EpisodeSetup {
 };
 
 // What a lane's last move says about its next ones (see detect_repeats).
-enum Repeat : std::uint8_t { kChanging = 0, kFixedPoint = 1, kSpinInFreeSpace = 2 };
+// kCycle: the whole state (inputs, pose) is back to the one of kCycleWindow steps ago or
+// less; kSpinCycle: the same for the inputs and the position of a lane that turned in place in
+// free space all along, whose heading alone goes on turning (see detect_repeats).
+enum Repeat : std::uint8_t {
+  kChanging = 0,
+  kFixedPoint = 1,
+  kSpinInFreeSpace = 2,
+  kCycle = 3,
+  kSpinCycle = 4
+};
+// Cycles of up to this many moves are found (a snapshot of every lane's state every this many
+// steps, compared with every later state until the next one).
+constexpr int kCycleWindow = 16;
 
 struct KernelState {
   // Model constants.
@@ -68,6 +80,11 @@ struct KernelState {
   std::vector<Lane> charged;                      // [block] 1 where the charger test holds, else 0
   std::vector<Lane> mark_x, mark_y;               // [block] the point a move marks cells at
   std::vector<Lane> turn;                         // [block] the last step's heading change
+  // The cycle snapshot (see detect_repeats): [block][input] inputs, [block][4] x, y, heading and
+  // charger flag, [block] 1 while every move since was a turn in place in free space, 1 while
+  // the charger flag stayed; [block][window] the turns made since.
+  std::vector<Lane> snap_in, snap_pose, snap_spin, snap_flag, snap_turns;
+  int snap_age = kCycleWindow;  // steps since the snapshot
   // Scratch of one step: [block][hidden] activations, [block][output] outputs, [block] the
   // move's distance and the heading before it.
   std::vector<Lane> act, out, dist, old_heading;
@@ -210,6 +227,12 @@ struct KernelState {
          {&x, &y, &heading, &cos_h, &sin_h, &charged, &mark_x, &mark_y, &turn, &dist, &old_heading})
       v->assign(blocks, Lane::Zero());
     act.assign(static_cast<std::size_t>(blocks) * hidden, Lane::Zero());
+    snap_in.assign(static_cast<std::size_t>(blocks) * inputs, Lane::Zero());
+    snap_pose.assign(static_cast<std::size_t>(blocks) * 4, Lane::Zero());
+    snap_spin.assign(blocks, Lane::Zero());
+    snap_flag.assign(blocks, Lane::Zero());
+    snap_turns.assign(static_cast<std::size_t>(blocks) * kCycleWindow, Lane::Zero());
+    snap_age = kCycleWindow;
     out.assign(static_cast<std::size_t>(blocks) * NetworkShape::kOutputs, Lane::Zero());
     const std::size_t slots = static_cast<std::size_t>(blocks) * kLanes;
     particle.assign(slots, -1);
@@ -245,6 +268,7 @@ struct KernelState {
     noise[slot] = setup.noise;
     tick[slot] = 0;
     repeat[slot] = kChanging;
+    snap_spin[b][k] = snap_flag[b][k] = 0;  // no cycle before the next snapshot
     quiet_left[slot] = quiet_made[slot] = 0;
     std::visit(
         [&](auto& t) {
@@ -447,6 +471,19 @@ struct KernelState {
     const int nb = (active + kLanes - 1) / kLanes;
     const std::size_t n_in = static_cast<std::size_t>(nb) * inputs;
     std::copy_n(in.begin(), n_in, prev_in.begin());
+    if (skip_repeats && snap_age == kCycleWindow) {
+      std::copy_n(in.begin(), n_in, snap_in.begin());
+      for (int b = 0; b < nb; ++b) {
+        Lane* pose = &snap_pose[static_cast<std::size_t>(b) * 4];
+        pose[0] = x[b];
+        pose[1] = y[b];
+        pose[2] = heading[b];
+        pose[3] = charged[b];
+        snap_spin[b] = snap_flag[b] = Lane::Ones();
+      }
+      snap_age = 0;
+    }
+    ++snap_age;
     if (config.numerics.math == MathMode::vector)
       network<MathMode::vector>(nb, active);
     else
@@ -556,26 +593,49 @@ struct KernelState {
   void detect_repeats(int b) {
     const Lane* now = &in[static_cast<std::size_t>(b) * inputs];
     const Lane* before = &prev_in[static_cast<std::size_t>(b) * inputs];
-    Mask same = same_bits(vec(now[kDx]), vec(before[kDx]));
-    for (int i = kDx + 1; i < inputs; ++i) same &= same_bits(vec(now[i]), vec(before[i]));
-    const Mask fixed = same_bits(vec(heading[b]), vec(old_heading[b]));
-    const Vec px = vec(x[b]), py = vec(y[b]);
-    const double reach = whisker_reach;
-    const double width = config.world.width, height = config.world.height;
-    Mask free =
-        (px - reach >= 0.0) & (px + reach <= width) & (py - reach >= 0.0) & (py + reach <= height);
-    for (const Rect& o : config.world.obstacles) {
-      const double x0 = o.x0 - reach, x1 = o.x1 + reach, y0 = o.y0 - reach, y1 = o.y1 + reach;
-      free &= (px < x0) | (px > x1) | (py < y0) | (py > y1);
-    }
-    const Mask still = same & (vec(now[kDx]) == 0.0) & (vec(now[kDy]) == 0.0);
-    const Mask spin = free & (vec(dist[b]) == 0.0);
     std::uint8_t* out_repeat = &repeat[static_cast<std::size_t>(b) * kLanes];
+    // A fixed point, a spin and a spin cycle do not move: most blocks have no such lane.
+    Mask still = (vec(now[kDx]) == 0.0) & (vec(now[kDy]) == 0.0);
+    Mask fixed{}, spin{};
+    if (any(still)) {
+      for (int i = kDx; i < inputs; ++i) still &= same_bits(vec(now[i]), vec(before[i]));
+      fixed = same_bits(vec(heading[b]), vec(old_heading[b]));
+      const Vec px = vec(x[b]), py = vec(y[b]);
+      const double reach = whisker_reach;
+      const double width = config.world.width, height = config.world.height;
+      Mask free = (px - reach >= 0.0) & (px + reach <= width) & (py - reach >= 0.0) &
+                  (py + reach <= height);
+      for (const Rect& o : config.world.obstacles) {
+        const double x0 = o.x0 - reach, x1 = o.x1 + reach, y0 = o.y0 - reach, y1 = o.y1 + reach;
+        free &= (px < x0) | (px > x1) | (py < y0) | (py > y1);
+      }
+      spin = free & (vec(dist[b]) == 0.0);
+    }
+
+    // Cycles: the state after this move against the snapshot taken snap_age moves ago. The
+    // battery input compared is the one of this move; after_move checks that the task keeps it.
+    const Lane* snap = &snap_in[static_cast<std::size_t>(b) * inputs];
+    const Lane* pose = &snap_pose[static_cast<std::size_t>(b) * 4];
+    snap_turns[static_cast<std::size_t>(b) * kCycleWindow + snap_age - 1] = turn[b];
+    const Mask spin_since = (vec(snap_spin[b]) != 0.0) & spin;
+    const Mask flag_since = (vec(snap_flag[b]) != 0.0) & same_bits(vec(charged[b]), vec(pose[3]));
+    store(snap_spin[b], spin_since ? splat(1.0) : splat(0.0));
+    store(snap_flag[b], flag_since ? splat(1.0) : splat(0.0));
+    Mask back =
+        flag_since & same_bits(vec(x[b]), vec(pose[0])) & same_bits(vec(y[b]), vec(pose[1]));
+    if (!any(still) && !any(back)) {  // the usual case: every lane is on its way
+      std::fill_n(out_repeat, kLanes, kChanging);
+      return;
+    }
+    for (int i = 0; i < inputs; ++i) back &= same_bits(vec(now[i]), vec(snap[i]));
+    const Mask cycle = back & same_bits(vec(heading[b]), vec(pose[2]));
+    const Mask spin_cycle = back & spin_since;
     for (int k = 0; k < kLanes; ++k)
-      out_repeat[k] = !still[k]  ? kChanging
-                      : fixed[k] ? kFixedPoint
-                      : spin[k]  ? kSpinInFreeSpace
-                                 : kChanging;
+      out_repeat[k] = still[k] && fixed[k]  ? kFixedPoint
+                      : still[k] && spin[k] ? kSpinInFreeSpace
+                      : cycle[k]            ? kCycle
+                      : spin_cycle[k]       ? kSpinCycle
+                                            : kChanging;
   }
 
   // The heading after `moves` more turns of the lane's last turn, by the kernel's own rule.
@@ -662,11 +722,24 @@ struct KernelState {
     if (moves == 0) return false;
     if (repeat[slot] != kChanging &&
         battery == prev_in[static_cast<std::size_t>(b) * inputs + kBattery][k]) {
-      if (repeat[slot] == kSpinInFreeSpace)
-        heading[b][k] = advance_heading(heading[b][k], turn[b][k], moves);
-      tick[slot] += moves;
-      task.skip_moves(slot, moves);
-      return false;
+      // A repeat goes on until the phase's last move; a cycle for as many whole cycles as fit
+      // before it, which bring the lane back to this very state (its heading turned on).
+      const int period = repeat[slot] >= kCycle ? snap_age : 1;
+      const int skipped = moves / period * period;
+      if (skipped > 0) {
+        if (repeat[slot] == kSpinInFreeSpace)
+          heading[b][k] = advance_heading(heading[b][k], turn[b][k], skipped);
+        if (repeat[slot] == kSpinCycle) {
+          const Lane* turns = &snap_turns[static_cast<std::size_t>(b) * kCycleWindow];
+          double h = heading[b][k];
+          for (int m = 0; m < skipped; m += period)
+            for (int j = 0; j < period; ++j) h = advance_heading(h, turns[j][k], 1);
+          heading[b][k] = h;
+        }
+        tick[slot] += skipped;
+        task.skip_moves(slot, skipped);
+        return false;
+      }
     }
     if (quiet_moves) {
       quiet_left[slot] = moves;
@@ -713,6 +786,11 @@ struct KernelState {
     copy_lanes(prev_in, inputs);
     copy_lanes(w_ih, inputs * hidden);
     copy_lanes(w_ho, hidden * NetworkShape::kOutputs);
+    copy_lanes(snap_in, inputs);
+    copy_lanes(snap_pose, 4);
+    copy_lanes(snap_spin, 1);
+    copy_lanes(snap_flag, 1);
+    copy_lanes(snap_turns, kCycleWindow);
     for (auto* v : {&x, &y, &heading, &cos_h, &sin_h, &charged, &mark_x, &mark_y, &turn})
       (*v)[bt][kt] = (*v)[bf][kf];
     particle[to] = particle[from];

@@ -36,6 +36,12 @@ inline Vec splat(double value) {
   for (int k = 0; k < kLanes; ++k) v[k] = value;
   return v;
 }
+// Whether a mask holds in some lane.
+inline bool any(const Mask& m) {
+  std::int64_t all = 0;
+  for (int k = 0; k < kLanes; ++k) all |= m[k];
+  return all != 0;
+}
 // The lanes whose bits are equal (+0 and -0 differ): a repeat must be exact.
 inline Mask same_bits(const Vec& a, const Vec& b) {
   return std::bit_cast<Mask>(a) == std::bit_cast<Mask>(b);
