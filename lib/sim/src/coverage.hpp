@@ -33,6 +33,9 @@ struct CoverageMap {
     for (auto* v : {&ready_x, &ready_y}) v->assign(slots, std::numeric_limits<double>::quiet_NaN());
     for (auto* v : {&col0, &col1, &row0, &row1}) v->assign(slots, 0);
   }
+  const std::uint64_t* bits(int slot) const {
+    return &visited[static_cast<std::size_t>(slot) * words_per_lane];
+  }
   std::uint64_t* bits(int slot) {
     return &visited[static_cast<std::size_t>(slot) * words_per_lane];
   }
@@ -65,20 +68,6 @@ struct CoverageMap {
         b[index >> 6] |= mask;
       }
     return added;
-  }
-  // Whether every cell of the slot's prepared point is marked already (so mark() adds none).
-  bool all_marked(int slot) const {
-    const std::uint64_t* b = &visited[static_cast<std::size_t>(slot) * words_per_lane];
-    const auto marked = [&](int r, int c) {
-      const int index = r * columns + c;
-      return (b[index >> 6] >> (index & 63) & 1) != 0;
-    };
-    const int c0 = col0[slot], c1 = col1[slot], r0 = row0[slot], r1 = row1[slot];
-    if (c0 == c1 && r0 == r1) return marked(r0, c0);  // inside one cell: the usual case
-    bool all = true;
-    for (int r = r0; r <= r1; ++r)
-      for (int c = c0; c <= c1; ++c) all = all && marked(r, c);
-    return all;
   }
   void clear(int slot) { std::fill_n(bits(slot), words_per_lane, 0); }
   void move_slot(int from, int to) { std::copy_n(bits(from), words_per_lane, bits(to)); }

@@ -96,7 +96,7 @@ struct KernelState {
   // Quiet moves (see quiet()): how many more the task allows, under which charger flag, and
   // how many were made since the task last saw a move (it counts them in one skip_moves call).
   std::vector<int> quiet_left, quiet_made;
-  std::vector<std::uint8_t> quiet_charged;
+  std::vector<std::uint8_t> quiet_charged, quiet_marks;
   std::vector<unsigned> busy;        // [block] a bit per lane whose move the task sees this step
   std::vector<std::uint8_t> repeat;  // [slot] Repeat of the last move
   CoverageMap cells;
@@ -242,6 +242,7 @@ struct KernelState {
     quiet_left.assign(slots, 0);
     quiet_made.assign(slots, 0);
     quiet_charged.assign(slots, 0);
+    quiet_marks.assign(slots, 1);
     busy.assign(blocks, 0);
     cells.resize(slots);
     std::visit([&](auto& t) { t.resize(static_cast<int>(slots)); }, task);
@@ -630,12 +631,12 @@ struct KernelState {
     for (int i = 0; i < inputs; ++i) back &= same_bits(vec(now[i]), vec(snap[i]));
     const Mask cycle = back & same_bits(vec(heading[b]), vec(pose[2]));
     const Mask spin_cycle = back & spin_since;
-    for (int k = 0; k < kLanes; ++k)
-      out_repeat[k] = still[k] && fixed[k]  ? kFixedPoint
-                      : still[k] && spin[k] ? kSpinInFreeSpace
-                      : cycle[k]            ? kCycle
-                      : spin_cycle[k]       ? kSpinCycle
-                                            : kChanging;
+    const Mask code = (still & fixed)  ? Mask{} + std::int64_t{kFixedPoint}
+                      : (still & spin) ? Mask{} + std::int64_t{kSpinInFreeSpace}
+                      : cycle          ? Mask{} + std::int64_t{kCycle}
+                      : spin_cycle     ? Mask{} + std::int64_t{kSpinCycle}
+                                       : Mask{} + std::int64_t{kChanging};
+    for (int k = 0; k < kLanes; ++k) out_repeat[k] = static_cast<std::uint8_t>(code[k]);
   }
 
   // The heading after `moves` more turns of the lane's last turn, by the kernel's own rule.
@@ -744,12 +745,14 @@ struct KernelState {
     if (quiet_moves) {
       quiet_left[slot] = moves;
       quiet_charged[slot] = move.charged;
+      quiet_marks[slot] = task.marks_cells(slot);
     }
     return false;
   }
 
   // A quiet move leaves the task's state unchanged but for its step count (idle_moves): it
-  // marks no new cell, keeps the charger flag, and the task allows more of them. The kernel
+  // marks no new cell (or the task marks none now: marks_cells), keeps the charger flag, and
+  // the task allows more of them. The kernel
   // only counts it and hands the count over before the task's next move (skip_moves). Exact
   // repeats go the task's way, which skips them all at once. Counts block b's quiet moves and
   // returns a bit for each of its `lanes` lanes whose move the task must see.
@@ -760,12 +763,26 @@ struct KernelState {
     int* moves = &tick[first];
     const std::uint8_t* repeats = &repeat[first];
     const std::uint8_t* flag_then = &quiet_charged[first];
+    const std::uint8_t* marks = &quiet_marks[first];
     const double* flag = charged[b].data();
+    const int* c0 = &cells.col0[first];
+    const int* c1 = &cells.col1[first];
+    const int* r0 = &cells.row0[first];
+    const int* r1 = &cells.row1[first];
+    const std::uint64_t* visited = cells.bits(static_cast<int>(first));
+    const int words = cells.words_per_lane, columns = cells.columns;
     unsigned seen = 0;
     for (int k = 0; k < lanes; ++k) {
-      const bool quiet =
-          (left[k] > 0) & (repeats[k] == kChanging) & ((flag[k] > 0) == (flag_then[k] != 0)) &&
-          cells.all_marked(static_cast<int>(first) + k);
+      // The range has one cell, or two or four on a border: its corners are all its cells.
+      const std::uint64_t* lane_bits = visited + k * words;
+      const auto marked = [&](int r, int c) {
+        const int index = r * columns + c;
+        return (lane_bits[index >> 6] >> (index & 63) & 1) != 0;
+      };
+      const bool quiet = (left[k] > 0) & (repeats[k] == kChanging) &
+                         ((flag[k] > 0) == (flag_then[k] != 0)) &
+                         ((marks[k] == 0) | (marked(r0[k], c0[k]) & marked(r0[k], c1[k]) &
+                                             marked(r1[k], c0[k]) & marked(r1[k], c1[k])));
       left[k] -= quiet;
       made[k] += quiet;
       moves[k] += quiet;
@@ -800,6 +817,7 @@ struct KernelState {
     quiet_left[to] = quiet_left[from];
     quiet_made[to] = quiet_made[from];
     quiet_charged[to] = quiet_charged[from];
+    quiet_marks[to] = quiet_marks[from];
     std::visit([&](auto& t) { t.move_slot(from, to); }, task);
     cells.move_slot(from, to);
   }

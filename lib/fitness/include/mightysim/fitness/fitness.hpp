@@ -103,6 +103,9 @@ class TwoPhaseTask final : public TaskWithState<TwoPhaseState> {
     return std::max(0, limit - s.step - 1);
   }
   void skip_moves(int slot, int moves) { state_[slot].step += moves; }
+  // Whether the next moves' cells count: only the coverage phase marks cells, so in the charge
+  // phase a move over an unmarked cell is idle too.
+  bool marks_cells(int slot) const { return state_[slot].phase == Phase::coverage; }
   Phase phase(int slot) const { return state_[slot].last; }  // of the last move, for paths
   EpisodeResult result(int slot) const;
   int max_moves() const { return coverage_steps_ + charge_steps_; }
@@ -146,6 +149,7 @@ class BatteryTask final : public TaskWithState<BatteryState> {
   // The level changes every move, and with it the network's input: no move is idle.
   int idle_moves(int, bool) const { return 0; }
   void skip_moves(int, int) {}
+  bool marks_cells(int) const { return true; }
   Phase phase(int slot) const { return state_[slot].last; }
   EpisodeResult result(int slot) const;
   int max_moves() const { return horizon_; }

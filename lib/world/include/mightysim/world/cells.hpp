@@ -9,10 +9,16 @@ namespace mightysim {
 // contains v, among `count` cells: one cell inside, two on a shared border. Coordinates outside
 // the world go to the nearest edge cell. Written without branches (each correction adds a
 // comparison's 0 or 1) so that cell_ranges below compiles to SIMD.
+//
+// The first guess multiplies by the reciprocal, which is cheaper than dividing and gives the
+// same range: for fewer than 2^50 cells, both v * (1 / cell) and v / cell lie within one cell
+// of T, the last i with i * cell <= v (each is v / cell to within a few rounding errors), and
+// from T - 1, T or T + 1 the two corrections reach T, or T - 1 for a v exactly on the border
+// T * cell, whose range is [T - 1, T] either way.
 inline void cell_range(double v, double cell, int count, int& first, int& last) {
-  int i = std::clamp(static_cast<int>(v / cell), 0, count - 1);
-  i -= (i * cell > v) & (i > 0);                // the division rounded up
-  i += ((i + 1) * cell < v) & (i + 1 < count);  // or down
+  int i = std::clamp(static_cast<int>(v * (1.0 / cell)), 0, count - 1);
+  i -= (i * cell > v) & (i > 0);                // the guess was one cell too high
+  i += ((i + 1) * cell < v) & (i + 1 < count);  // or too low
   first = i - ((i > 0) & (v == i * cell));
   last = i + ((i + 1 < count) & (v == (i + 1) * cell));
 }
