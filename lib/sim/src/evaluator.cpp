@@ -96,7 +96,8 @@ struct KernelState {
   // Quiet moves (see quiet()): how many more the task allows, under which charger flag, and
   // how many were made since the task last saw a move (it counts them in one skip_moves call).
   std::vector<int> quiet_left, quiet_made;
-  std::vector<std::uint8_t> quiet_charged, quiet_marks;
+  std::vector<std::uint8_t> quiet_charged;
+  std::vector<std::uint8_t> quiet_marks;  // [slot] the task's marks_cells after its last move
   std::vector<unsigned> busy;        // [block] a bit per lane whose move the task sees this step
   std::vector<std::uint8_t> repeat;  // [slot] Repeat of the last move
   CoverageMap cells;
@@ -271,6 +272,7 @@ struct KernelState {
     repeat[slot] = kChanging;
     snap_spin[b][k] = snap_flag[b][k] = 0;  // no cycle before the next snapshot
     quiet_left[slot] = quiet_made[slot] = 0;
+    quiet_marks[slot] = 1;
     std::visit(
         [&](auto& t) {
           t.start(slot);
@@ -497,8 +499,11 @@ struct KernelState {
         apply_sensor_noise(b);
       else if (skip_repeats)
         detect_repeats(b);
-      cells.prepare(b, (before_clamp ? mark_x : x)[b].data(),
-                    (before_clamp ? mark_y : y)[b].data());
+      // Cell ranges only where the task marks cells (a charge phase marks none).
+      const std::uint8_t* marks = &quiet_marks[static_cast<std::size_t>(b) * kLanes];
+      if (std::any_of(marks, marks + lanes_of(b, active), [](std::uint8_t m) { return m != 0; }))
+        cells.prepare(b, (before_clamp ? mark_x : x)[b].data(),
+                      (before_clamp ? mark_y : y)[b].data());
       busy[b] = count_quiet(b, lanes_of(b, active));
     }
   }
@@ -646,7 +651,9 @@ struct KernelState {
       const double inverse = 1.0 / two_pi;
       for (int m = 0; m < moves; ++m) {
         h = h + step;
-        h = h - two_pi * std::floor(h * inverse);
+        const double turns = h * inverse;
+        // floor(turns) is +0 for turns in (0, 1), and h - two_pi * +0 is h: skip the floor.
+        if (!(turns > 0.0 && turns < 1.0)) h = h - two_pi * std::floor(turns);
         h = h >= two_pi ? h - two_pi : h;
       }
       return h;
@@ -716,6 +723,7 @@ struct KernelState {
     }
     quiet_left[slot] = 0;
     const bool done = task.after_move(slot, move, cells);
+    quiet_marks[slot] = task.marks_cells(slot);
     const double battery = task.battery_input(slot);
     in[static_cast<std::size_t>(b) * inputs + kBattery][k] = battery;
     if (done) return true;
@@ -745,7 +753,6 @@ struct KernelState {
     if (quiet_moves) {
       quiet_left[slot] = moves;
       quiet_charged[slot] = move.charged;
-      quiet_marks[slot] = task.marks_cells(slot);
     }
     return false;
   }
