@@ -1,4 +1,5 @@
 add_executable(engine_tests
+  cells_test.cpp
   fitness_functions_test.cpp
   fitness_test.cpp
   kinematics_test.cpp
