@@ -1,10 +1,13 @@
 // The lockstep kernel. One robot step depends on the previous one, so a single robot is
 // latency-bound; the particles of a generation are independent chains, so the kernel steps
-// kLanes of them at once in SIMD lanes (Eigen fixed-size arrays, weights stored
-// [input][hidden][lane]). Every operation is element-wise, so a lane's arithmetic does not depend
-// on the lane it sits in or on its neighbours: a network evaluated alone gives bit-identical
-// results to the same network in a batch. Finished lanes are compacted away so that the
-// remaining ones fill as few blocks as possible.
+// kLanes of them at once in SIMD lanes (stored as Eigen fixed-size arrays, weights
+// [input][hidden][lane]; computed as vectors, lanes.hpp), and each stage of a step runs over all
+// blocks before the next (step_blocks). Every operation is element-wise, so a lane's arithmetic
+// does not depend on the lane it sits in or on its neighbours: a network evaluated alone gives
+// bit-identical results to the same network in a batch. Finished lanes are compacted away so
+// that the remaining ones fill as few blocks as possible. Moves that cannot change a result are
+// not made one by one: quiet moves are only counted (count_quiet), exact repeats and cycles are
+// skipped at once (detect_repeats, after_move).
 #include "mightysim/sim/evaluator.hpp"
 
 #include "coverage.hpp"
