@@ -785,14 +785,14 @@ struct KernelState {
     for (int k = 0; k < lanes; ++k) {
       // The range has one cell, or two or four on a border: its corners are all its cells.
       const std::uint64_t* lane_bits = visited + k * words;
-      const auto marked = [&](int r, int c) {
+      const auto marked = [&](int r, int c) -> unsigned {  // 0 or 1
         const int index = r * columns + c;
-        return (lane_bits[index >> 6] >> (index & 63) & 1) != 0;
+        return lane_bits[index >> 6] >> (index & 63) & 1;
       };
+      const unsigned all_marked =
+          marked(r0[k], c0[k]) & marked(r0[k], c1[k]) & marked(r1[k], c0[k]) & marked(r1[k], c1[k]);
       const bool quiet = (left[k] > 0) & (repeats[k] == kChanging) &
-                         ((flag[k] > 0) == (flag_then[k] != 0)) &
-                         ((marks[k] == 0) | (marked(r0[k], c0[k]) & marked(r0[k], c1[k]) &
-                                             marked(r1[k], c0[k]) & marked(r1[k], c1[k])));
+                         ((flag[k] > 0) == (flag_then[k] != 0)) & ((marks[k] == 0) | all_marked);
       left[k] -= quiet;
       made[k] += quiet;
       moves[k] += quiet;
