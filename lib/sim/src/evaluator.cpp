@@ -1,10 +1,13 @@
 // The lockstep kernel. One robot step depends on the previous one, so a single robot is
 // latency-bound; the particles of a generation are independent chains, so the kernel steps
-// kLanes of them at once in SIMD lanes (Eigen fixed-size arrays, weights stored
-// [input][hidden][lane]). Every operation is element-wise, so a lane's arithmetic does not depend
-// on the lane it sits in or on its neighbours: a network evaluated alone gives bit-identical
-// results to the same network in a batch. Finished lanes are compacted away so that the
-// remaining ones fill as few blocks as possible.
+// kLanes of them at once in SIMD lanes (stored as Eigen fixed-size arrays, weights
+// [input][hidden][lane]; computed as vectors, lanes.hpp), and each stage of a step runs over all
+// blocks before the next (step_blocks). Every operation is element-wise, so a lane's arithmetic
+// does not depend on the lane it sits in or on its neighbours: a network evaluated alone gives
+// bit-identical results to the same network in a batch. Finished lanes are compacted away so
+// that the remaining ones fill as few blocks as possible. Moves that cannot change a result are
+// not made one by one: quiet moves are only counted (count_quiet), exact repeats and cycles are
+// skipped at once (detect_repeats, after_move).
 #include "mightysim/sim/evaluator.hpp"
 
 #include "coverage.hpp"
@@ -14,6 +17,7 @@
 
 #include <Eigen/Core>
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -66,7 +70,19 @@ struct RecordingCells {
 };
 
 // What a lane's last move says about its next ones (see detect_repeats).
-enum Repeat : std::uint8_t { kChanging = 0, kFixedPoint = 1, kSpinInFreeSpace = 2 };
+// kCycle: the whole state (inputs, pose) is back to the one of kCycleWindow steps ago or
+// less; kSpinCycle: the same for the inputs and the position of a lane that turned in place in
+// free space all along, whose heading alone goes on turning (see detect_repeats).
+enum Repeat : std::uint8_t {
+  kChanging = 0,
+  kFixedPoint = 1,
+  kSpinInFreeSpace = 2,
+  kCycle = 3,
+  kSpinCycle = 4
+};
+// Cycles of up to this many moves are found (a snapshot of every lane's state every this many
+// steps, compared with every later state until the next one).
+constexpr int kCycleWindow = 16;
 
 struct KernelState {
   // Model constants.
@@ -86,21 +102,35 @@ struct KernelState {
   std::vector<Lane> charged;                      // [block] 1 where the charger test holds, else 0
   std::vector<Lane> mark_x, mark_y;               // [block] the point a move marks cells at
   std::vector<Lane> turn;                         // [block] the last step's heading change
-  std::vector<Lane> hidden_act;                   // scratch, [hidden]
+  // The cycle snapshot (see detect_repeats): [block][input] inputs, [block][4] x, y, heading and
+  // charger flag, [block] 1 while every move since was a turn in place in free space, 1 while
+  // the charger flag stayed; [block][window] the turns made since.
+  std::vector<Lane> snap_in, snap_pose, snap_spin, snap_flag, snap_turns;
+  int snap_age = kCycleWindow;  // steps since the snapshot
+  // Scratch of one step: [block][hidden] activations, [block][output] outputs, [block] the
+  // move's distance and the heading before it.
+  std::vector<Lane> act, out, dist, old_heading;
 
   // Per-slot scalar state.
   std::vector<int> particle;             // which result this slot writes
   std::vector<const NoiseTable*> noise;  // robust episodes only
   std::vector<int> tick;                 // moves made in this evaluation
-  std::vector<std::uint8_t> repeat;      // [slot] Repeat of the last move
+  // Quiet moves (see quiet()): how many more the task allows, under which charger flag, and
+  // how many were made since the task last saw a move (it counts them in one skip_moves call).
+  std::vector<int> quiet_left, quiet_made;
+  std::vector<std::uint8_t> quiet_charged;
+  std::vector<std::uint8_t> quiet_marks;  // [slot] the task's marks_cells after its last move
+  std::vector<unsigned> busy;        // [block] a bit per lane whose move the task sees this step
+  std::vector<std::uint8_t> repeat;  // [slot] Repeat of the last move
   CoverageMap cells;
   EpisodeTask task;  // the fitness function's bookkeeping
   // The state each row ended in (all inputs, heading, charger flag), for carried evaluations.
   std::vector<double> end_inputs, end_heading, end_charged;
   bool noisy = false;  // some slot of this run has a noise table
-  int live = kLanes;   // lanes of the block being stepped that are in use
   // Skip the exact repeats of a lane's last move (off while recording a path or with noise).
   bool skip_repeats = true;
+  // Count quiet moves without the task (off while recording a path: each move's phase is asked).
+  bool quiet_moves = true;
 
   // The robust wrapper's protocol (fitness.function = robust).
   std::optional<RobustProtocol> robust;
@@ -118,7 +148,6 @@ struct KernelState {
     sin_whisker = std::sin(model.robot.whisker_angle);
     whisker_reach = model.robot.whisker_length * (1 + 1e-9) +
                     1e-9 * (1 + model.world.width + model.world.height);
-    hidden_act.resize(hidden);
     max_moves = std::visit([](const auto& t) { return t.max_moves(); }, task);
   }
   explicit KernelState(const ModelConfig& model)
@@ -217,13 +246,27 @@ struct KernelState {
     prev_in.assign(static_cast<std::size_t>(blocks) * inputs, Lane::Zero());
     w_ih.assign(static_cast<std::size_t>(blocks) * inputs * hidden, Lane::Zero());
     w_ho.assign(static_cast<std::size_t>(blocks) * hidden * NetworkShape::kOutputs, Lane::Zero());
-    for (auto* v : {&x, &y, &heading, &cos_h, &sin_h, &charged, &mark_x, &mark_y, &turn})
+    for (auto* v :
+         {&x, &y, &heading, &cos_h, &sin_h, &charged, &mark_x, &mark_y, &turn, &dist, &old_heading})
       v->assign(blocks, Lane::Zero());
+    act.assign(static_cast<std::size_t>(blocks) * hidden, Lane::Zero());
+    snap_in.assign(static_cast<std::size_t>(blocks) * inputs, Lane::Zero());
+    snap_pose.assign(static_cast<std::size_t>(blocks) * 4, Lane::Zero());
+    snap_spin.assign(blocks, Lane::Zero());
+    snap_flag.assign(blocks, Lane::Zero());
+    snap_turns.assign(static_cast<std::size_t>(blocks) * kCycleWindow, Lane::Zero());
+    snap_age = kCycleWindow;
+    out.assign(static_cast<std::size_t>(blocks) * NetworkShape::kOutputs, Lane::Zero());
     const std::size_t slots = static_cast<std::size_t>(blocks) * kLanes;
     particle.assign(slots, -1);
     noise.assign(slots, nullptr);
     tick.assign(slots, 0);
     repeat.assign(slots, kChanging);
+    quiet_left.assign(slots, 0);
+    quiet_made.assign(slots, 0);
+    quiet_charged.assign(slots, 0);
+    quiet_marks.assign(slots, 1);
+    busy.assign(blocks, 0);
     cells.resize(slots);
     std::visit([&](auto& t) { t.resize(static_cast<int>(slots)); }, task);
   }
@@ -249,6 +292,9 @@ struct KernelState {
     noise[slot] = setup.noise;
     tick[slot] = 0;
     repeat[slot] = kChanging;
+    snap_spin[b][k] = snap_flag[b][k] = 0;  // no cycle before the next snapshot
+    quiet_left[slot] = quiet_made[slot] = 0;
+    quiet_marks[slot] = 1;
     std::visit(
         [&](auto& t) {
           t.start(slot);
@@ -272,7 +318,7 @@ struct KernelState {
 
   // Sensors before the first step: computed at the start pose, or all off (listing).
   void initial_sensors(int b) {
-    heading_vector(b);
+    heading_vector(b, kLanes);
     if (config.robot.initial_sensors == InitialSensors::computed) {
       const double* px = x[b].data();
       const double* py = y[b].data();
@@ -282,7 +328,7 @@ struct KernelState {
           for (const Rect& o : config.world.obstacles)
             if (o.contains(px[k], py[k])) charged[b][k] = 0.0;
       }
-      sense(b);
+      sense(b, kLanes);
       return;
     }
     Lane* lane_in = &in[static_cast<std::size_t>(b) * inputs];
@@ -292,46 +338,39 @@ struct KernelState {
     lane_in[kIr] = Lane::Constant(config.network.ir_input == IrInput::zero ? 0.0 : -1.0);
   }
 
-  // cos and sin of the block's headings.
-  void heading_vector(int b) {
+  // cos and sin of the block's headings (libm: of its first `lanes` lanes, the ones in use).
+  void heading_vector(int b, int lanes) {
     if (config.numerics.math == MathMode::vector) {
       sincos_vector(heading[b], sin_h[b], cos_h[b]);
       return;
     }
-    for (int k = 0; k < live; ++k) {
+    for (int k = 0; k < lanes; ++k) {
       cos_h[b][k] = std::cos(heading[b][k]);
       sin_h[b][k] = std::sin(heading[b][k]);
     }
   }
 
   // Whiskers and IR input of a block at its current pose (heading vector and charger flag
-  // already computed).
-  void sense(int b) {
-    const double* c = cos_h[b].data();
-    const double* s = sin_h[b].data();
-    const double* px = x[b].data();
-    const double* py = y[b].data();
+  // already computed); `lanes` of its lanes are in use.
+  void sense(int b, int lanes) {
+    const Vec px = vec(x[b]), py = vec(y[b]);
     const double length = config.robot.whisker_length;
     Lane* lane_in = &in[static_cast<std::size_t>(b) * inputs];
-    double left_x[kLanes], left_y[kLanes], right_x[kLanes], right_y[kLanes];
+    Vec left_x, left_y, right_x, right_y;
     if (config.robot.whiskers == WhiskerSides::text) {
       // The robot's own left is counter-clockwise: heading + angle, one rotation of the heading.
-      for (int k = 0; k < kLanes; ++k) {
-        left_x[k] = px[k] + length * (c[k] * cos_whisker - s[k] * sin_whisker);
-        left_y[k] = py[k] + length * (s[k] * cos_whisker + c[k] * sin_whisker);
-        right_x[k] = px[k] + length * (c[k] * cos_whisker + s[k] * sin_whisker);
-        right_y[k] = py[k] + length * (s[k] * cos_whisker - c[k] * sin_whisker);
-      }
+      const Vec c = vec(cos_h[b]), s = vec(sin_h[b]);
+      left_x = px + length * (c * cos_whisker - s * sin_whisker);
+      left_y = py + length * (s * cos_whisker + c * sin_whisker);
+      right_x = px + length * (c * cos_whisker + s * sin_whisker);
+      right_y = py + length * (s * cos_whisker - c * sin_whisker);
     } else {
       // Listing: the fourth input ("lsw") looks at heading - angle, the fifth at heading +
       // angle, each angle wrapped by the heading rule and taken through cos and sin itself.
       const double angle = config.robot.whisker_angle;
-      for (int k = 0; k < kLanes; ++k) {
-        if (k >= live) {  // stale lanes of a part-filled block: no libm calls
-          left_x[k] = right_x[k] = px[k];
-          left_y[k] = right_y[k] = py[k];
-          continue;
-        }
+      left_x = right_x = px;  // stale lanes of a part-filled block: no libm calls
+      left_y = right_y = py;
+      for (int k = 0; k < lanes; ++k) {
         const double first = wrap_angle(heading[b][k] - angle);
         const double second = wrap_angle(heading[b][k] + angle);
         left_x[k] = px[k] + length * cosine(first);
@@ -340,15 +379,12 @@ struct KernelState {
         right_y[k] = py[k] + length * sine(second);
       }
     }
-    touching(left_x, left_y, lane_in[kLeftWhisker].data());
-    touching(right_x, right_y, lane_in[kRightWhisker].data());
-    double* ir = lane_in[kIr].data();
-    const double* flag = charged[b].data();
-    if (config.network.ir_input == IrInput::zero) {
-      for (int k = 0; k < kLanes; ++k) ir[k] = 0.0;
-    } else {
-      for (int k = 0; k < kLanes; ++k) ir[k] = flag[k] > 0.0 ? 1.0 : -1.0;
-    }
+    store(lane_in[kLeftWhisker], touching(left_x, left_y));
+    store(lane_in[kRightWhisker], touching(right_x, right_y));
+    if (config.network.ir_input == IrInput::zero)
+      store(lane_in[kIr], splat(0.0));
+    else
+      store(lane_in[kIr], vec(charged[b]) > 0.0 ? splat(1.0) : splat(-1.0));
   }
 
   double cosine(double a) const {
@@ -365,18 +401,13 @@ struct KernelState {
   }
 
   // +1 where a whisker point is outside the world (strictly) or inside an obstacle (closed).
-  void touching(const double* px, const double* py, double* out) const {
-    // Locals, so the compiler knows no store in the loops changes them and vectorises.
+  Vec touching(const Vec& px, const Vec& py) const {
     const double width = config.world.width, height = config.world.height;
-    double hit[kLanes];
-    for (int k = 0; k < kLanes; ++k)
-      hit[k] = (px[k] < 0.0 || px[k] > width || py[k] < 0.0 || py[k] > height) ? 1.0 : -1.0;
-    for (const Rect& o : config.world.obstacles) {
-      const double x0 = o.x0, x1 = o.x1, y0 = o.y0, y1 = o.y1;
-      for (int k = 0; k < kLanes; ++k)
-        hit[k] = (px[k] >= x0 && px[k] <= x1 && py[k] >= y0 && py[k] <= y1) ? 1.0 : hit[k];
-    }
-    for (int k = 0; k < kLanes; ++k) out[k] = hit[k];
+    const Mask outside = (px < 0.0) | (px > width) | (py < 0.0) | (py > height);
+    Vec hit = outside ? splat(1.0) : splat(-1.0);
+    for (const Rect& o : config.world.obstacles)
+      hit = ((px >= o.x0) & (px <= o.x1) & (py >= o.y0) & (py <= o.y1)) ? splat(1.0) : hit;
+    return hit;
   }
 
   // The input sums of hidden units h .. h + kUnits - 1 of a block, each in input order, kept in
@@ -405,60 +436,105 @@ struct KernelState {
       for (int k = 0; k < kLanes; ++k) act[(h + u) * kLanes + k] = acc[u][k];
   }
 
-  // The network's outputs for one block: hidden units first, all of them side by side (each
-  // sum in input order), so the sums and the logistic functions are independent SIMD streams.
+  // The lanes of block b in use when `active` slots are.
+  static int lanes_of(int b, int active) { return std::min(kLanes, active - b * kLanes); }
+
+  // The logistic function of the `per_block` lanes of each of blocks 0 .. nb - 1, in place.
   template <MathMode kMath>
-  void forward(int b, Lane& out0, Lane& out1) {
-    const Lane* lane_in = &in[static_cast<std::size_t>(b) * inputs];
-    const double* wi = w_ih[static_cast<std::size_t>(b) * inputs * hidden].data();
-    const double* wo = w_ho[static_cast<std::size_t>(b) * hidden * NetworkShape::kOutputs].data();
-    double* act = hidden_act[0].data();
-    const int count = hidden * kLanes;
-    int h = 0;
-    for (; h + 7 <= hidden; h += 7) hidden_sums<kMath, 7>(lane_in, wi, act, h);
-    for (; h + 4 <= hidden; h += 4) hidden_sums<kMath, 4>(lane_in, wi, act, h);
-    for (; h < hidden; ++h) hidden_sums<kMath, 1>(lane_in, wi, act, h);
-    if constexpr (kMath == MathMode::vector)
-      sigmoid_vector(act, act, count);
-    else
-      sigmoid_libm(act, act, count, live);
-    double o0[kLanes], o1[kLanes];
-    for (int k = 0; k < kLanes; ++k) {
-      o0[k] = wo[k] * act[k];
-      o1[k] = wo[kLanes + k] * act[k];
-    }
-    for (int h = 1; h < hidden; ++h) {
-      const double* a = act + h * kLanes;
-      const double* w0 = wo + (2 * h) * kLanes;
-      const double* w1 = wo + (2 * h + 1) * kLanes;
-      for (int k = 0; k < kLanes; ++k) {
-        if constexpr (kMath == MathMode::vector) {
-          o0[k] = mul_add(w0[k], a[k], o0[k]);
-          o1[k] = mul_add(w1[k], a[k], o1[k]);
-        } else {
-          o0[k] += w0[k] * a[k];
-          o1[k] += w1[k] * a[k];
-        }
-      }
-    }
+  void logistic(Lane* v, int per_block, int nb, int active) const {
     if constexpr (kMath == MathMode::vector) {
-      sigmoid_vector(o0, out0.data(), kLanes);
-      sigmoid_vector(o1, out1.data(), kLanes);
+      sigmoid_vector(v[0].data(), v[0].data(), nb * per_block * kLanes);
     } else {
-      sigmoid_libm(o0, out0.data(), kLanes, live);
-      sigmoid_libm(o1, out1.data(), kLanes, live);
+      for (int b = 0; b < nb; ++b) {
+        double* first = v[static_cast<std::size_t>(b) * per_block].data();
+        sigmoid_libm(first, first, per_block * kLanes, lanes_of(b, active));
+      }
     }
   }
 
-  // Network forward, delay lines, kinematics and sensors for one block.
-  void step_block(int b) {
-    Lane* lane_in = &in[static_cast<std::size_t>(b) * inputs];
-    std::copy_n(lane_in, inputs, &prev_in[static_cast<std::size_t>(b) * inputs]);
-    Lane out0, out1;
+  // The network's outputs (`out`) of blocks 0 .. nb - 1, one stage at a time over all of them:
+  // the hidden sums (each in input order), the logistic function of every hidden unit, the
+  // output sums, their logistic function. A block alone is a chain of dependent steps; the
+  // blocks are independent, so each stage is a stream of independent SIMD work.
+  template <MathMode kMath>
+  void network(int nb, int active) {
+    const std::size_t n_ih = static_cast<std::size_t>(inputs) * hidden;
+    const std::size_t n_ho = static_cast<std::size_t>(hidden) * NetworkShape::kOutputs;
+    for (int b = 0; b < nb; ++b) {
+      const Lane* lane_in = &in[static_cast<std::size_t>(b) * inputs];
+      const double* wi = w_ih[b * n_ih].data();
+      double* a = act[static_cast<std::size_t>(b) * hidden].data();
+      int h = 0;
+      for (; h + 7 <= hidden; h += 7) hidden_sums<kMath, 7>(lane_in, wi, a, h);
+      for (; h + 4 <= hidden; h += 4) hidden_sums<kMath, 4>(lane_in, wi, a, h);
+      for (; h < hidden; ++h) hidden_sums<kMath, 1>(lane_in, wi, a, h);
+    }
+    logistic<kMath>(act.data(), hidden, nb, active);
+    for (int b = 0; b < nb; ++b) {
+      const Lane* a = &act[static_cast<std::size_t>(b) * hidden];
+      const Lane* wo = &w_ho[b * n_ho];  // [hidden][output]
+      Vec o0 = vec(wo[0]) * vec(a[0]), o1 = vec(wo[1]) * vec(a[0]);
+      for (int h = 1; h < hidden; ++h) {
+        const Vec ah = vec(a[h]);
+        if constexpr (kMath == MathMode::vector) {
+          o0 = mul_add(vec(wo[2 * h]), ah, o0);
+          o1 = mul_add(vec(wo[2 * h + 1]), ah, o1);
+        } else {
+          o0 += vec(wo[2 * h]) * ah;
+          o1 += vec(wo[2 * h + 1]) * ah;
+        }
+      }
+      store(out[2 * static_cast<std::size_t>(b)], o0);
+      store(out[2 * static_cast<std::size_t>(b) + 1], o1);
+    }
+    logistic<kMath>(out.data(), NetworkShape::kOutputs, nb, active);
+  }
+
+  // One move of every active lane: the network, then delay lines, kinematics, sensors and the
+  // repeat test, each stage over all blocks (see network()).
+  void step_blocks(int active) {
+    const int nb = (active + kLanes - 1) / kLanes;
+    const std::size_t n_in = static_cast<std::size_t>(nb) * inputs;
+    std::copy_n(in.begin(), n_in, prev_in.begin());
+    if (skip_repeats && snap_age == kCycleWindow) {
+      std::copy_n(in.begin(), n_in, snap_in.begin());
+      for (int b = 0; b < nb; ++b) {
+        Lane* pose = &snap_pose[static_cast<std::size_t>(b) * 4];
+        pose[0] = x[b];
+        pose[1] = y[b];
+        pose[2] = heading[b];
+        pose[3] = charged[b];
+        snap_spin[b] = snap_flag[b] = Lane::Ones();
+      }
+      snap_age = 0;
+    }
+    ++snap_age;
     if (config.numerics.math == MathMode::vector)
-      forward<MathMode::vector>(b, out0, out1);
+      network<MathMode::vector>(nb, active);
     else
-      forward<MathMode::libm>(b, out0, out1);
+      network<MathMode::libm>(nb, active);
+    for (int b = 0; b < nb; ++b) kinematics(b, lanes_of(b, active));
+    for (int b = 0; b < nb; ++b) sense(b, lanes_of(b, active));
+    const bool before_clamp = config.world.coverage_point == CoveragePoint::before_clamp;
+    for (int b = 0; b < nb; ++b) {
+      if (noisy)
+        apply_sensor_noise(b);
+      else if (skip_repeats)
+        detect_repeats(b);
+      // Cell ranges only where the task marks cells (a charge phase marks none).
+      const std::uint8_t* marks = &quiet_marks[static_cast<std::size_t>(b) * kLanes];
+      if (std::any_of(marks, marks + lanes_of(b, active), [](std::uint8_t m) { return m != 0; }))
+        cells.prepare(b, (before_clamp ? mark_x : x)[b].data(),
+                      (before_clamp ? mark_y : y)[b].data());
+      busy[b] = count_quiet(b, lanes_of(b, active));
+    }
+  }
+
+  // Delay lines, wheel commands, the turn and the move of block b (its outputs computed).
+  void kinematics(int b, int lanes) {
+    Lane* lane_in = &in[static_cast<std::size_t>(b) * inputs];
+    const Lane& out0 = out[2 * static_cast<std::size_t>(b)];
+    const Lane& out1 = out[2 * static_cast<std::size_t>(b) + 1];
     // Delay lines hold the sigmoid outputs, most recent first.
     if (config.network.delay_lines == DelayLines::text) {
       for (int d = shape.delay - 1; d >= 1; --d) {
@@ -477,90 +553,62 @@ struct KernelState {
     }
 
     // Kinematics (text): turn first, then move by the slower wheel when both wheels agree.
-    Lane left = 2.0 * out0 - 1.0;
-    Lane right = 2.0 * out1 - 1.0;
+    Vec left = 2.0 * vec(out0) - 1.0;
+    Vec right = 2.0 * vec(out1) - 1.0;
     if (noisy) apply_motor_noise(b, left, right);
-    turn[b] = (right - left) / config.robot.wheelbase;
+    const Vec step = (right - left) / config.robot.wheelbase;
+    store(turn[b], step);
     Lane h = heading[b] + turn[b];
     const double two_pi = 2 * config.robot.pi;
-    double dist[kLanes];
     if (config.robot.heading_wrap == HeadingWrap::wrap) {
       h = h - two_pi * (h * (1.0 / two_pi)).floor();
-      for (int k = 0; k < kLanes; ++k) h[k] = h[k] >= two_pi ? h[k] - two_pi : h[k];
+      const Vec hv = vec(h);
+      store(h, hv >= two_pi ? hv - two_pi : hv);
     } else {
       for (int k = 0; k < kLanes; ++k) h[k] = wrap_angle(h[k]);
     }
-    const bool faster = config.robot.reverse == ReverseRule::faster;
-    for (int k = 0; k < kLanes; ++k) {
-      const double l = left[k], r = right[k];
-      const double back = faster ? (l < r ? l : r) : (l > r ? l : r);
-      dist[k] = (l > 0.0 && r > 0.0) ? (l < r ? l : r) : (l < 0.0 && r < 0.0) ? back : 0.0;
-    }
-    const Lane old_heading = heading[b];
+    const Vec lower = left < right ? left : right, higher = left > right ? left : right;
+    const Vec back = config.robot.reverse == ReverseRule::faster ? lower : higher;
+    const Vec distance = ((left > 0.0) & (right > 0.0))   ? lower
+                         : ((left < 0.0) & (right < 0.0)) ? back
+                                                          : splat(0.0);
+    store(dist[b], distance);
+    old_heading[b] = heading[b];
     heading[b] = h;
-    heading_vector(b);
-    const double* c = cos_h[b].data();
-    const double* s = sin_h[b].data();
-    double* px = x[b].data();
-    double* py = y[b].data();
+    heading_vector(b, lanes);
+    const Vec c = vec(cos_h[b]), s = vec(sin_h[b]);
+    const Vec px = vec(x[b]), py = vec(y[b]);
     const WorldConfig& w = config.world;
     const double width = w.width, height = w.height;
-    double nx[kLanes], ny[kLanes];
-    for (int k = 0; k < kLanes; ++k) {
-      const double tx = px[k] + dist[k] * c[k], ty = py[k] + dist[k] * s[k];
-      nx[k] = tx < 0.0 ? 0.0 : (tx > width ? width : tx);
-      ny[k] = ty < 0.0 ? 0.0 : (ty > height ? height : ty);
-    }
+    const Vec tx = px + distance * c, ty = py + distance * s;
+    Vec nx = tx < 0.0 ? splat(0.0) : (tx > width ? splat(width) : tx);
+    Vec ny = ty < 0.0 ? splat(0.0) : (ty > height ? splat(height) : ty);
     // The proposed point, before any obstacle: the listing marks cells and finds its region here.
-    double* mx = mark_x[b].data();
-    double* my = mark_y[b].data();
-    bool in_obstacle[kLanes];
-    for (int k = 0; k < kLanes; ++k) {
-      mx[k] = nx[k];
-      my[k] = ny[k];
-      in_obstacle[k] = false;
-    }
+    const Vec mx = nx, my = ny;
+    store(mark_x[b], mx);
+    store(mark_y[b], my);
+    Mask in_obstacle{};  // all lanes false
     // An obstacle clamps each coordinate to the side the current position lies on (listing).
     for (const Rect& o : w.obstacles) {
-      const double x0 = o.x0, x1 = o.x1, y0 = o.y0, y1 = o.y1;
-      for (int k = 0; k < kLanes; ++k) {
-        const bool inside = nx[k] >= x0 && nx[k] <= x1 && ny[k] >= y0 && ny[k] <= y1;
-        double cx = nx[k], cy = ny[k];
-        cx = px[k] <= x0 ? x0 : cx;
-        cx = px[k] >= x1 ? x1 : cx;
-        cy = py[k] <= y0 ? y0 : cy;
-        cy = py[k] >= y1 ? y1 : cy;
-        nx[k] = inside ? cx : nx[k];
-        ny[k] = inside ? cy : ny[k];
-        in_obstacle[k] = in_obstacle[k] || inside;
-      }
+      const Mask inside = (nx >= o.x0) & (nx <= o.x1) & (ny >= o.y0) & (ny <= o.y1);
+      Vec cx = px <= o.x0 ? splat(o.x0) : nx;
+      cx = px >= o.x1 ? splat(o.x1) : cx;
+      Vec cy = py <= o.y0 ? splat(o.y0) : ny;
+      cy = py >= o.y1 ? splat(o.y1) : cy;
+      nx = inside ? cx : nx;
+      ny = inside ? cy : ny;
+      in_obstacle |= inside;
     }
     const Rect& ch = w.charger;
-    const double cx0 = ch.x0, cx1 = ch.x1, cy0 = ch.y0, cy1 = ch.y1;
-    double* flag = charged[b].data();
-    if (w.charger_test == ChargerTest::centre) {
-      for (int k = 0; k < kLanes; ++k)
-        flag[k] = (nx[k] >= cx0 && nx[k] <= cx1 && ny[k] >= cy0 && ny[k] <= cy1) ? 1.0 : 0.0;
-    } else {
-      for (int k = 0; k < kLanes; ++k)
-        flag[k] = (!in_obstacle[k] && mx[k] >= cx0 && mx[k] <= cx1 && my[k] >= cy0 && my[k] <= cy1)
-                      ? 1.0
-                      : 0.0;
-    }
-    double* dx = lane_in[kDx].data();
-    double* dy = lane_in[kDy].data();
-    for (int k = 0; k < kLanes; ++k) {
-      dx[k] = nx[k] - px[k];
-      dy[k] = ny[k] - py[k];
-      px[k] = nx[k];
-      py[k] = ny[k];
-    }
-    sense(b);
-    if (noisy) {
-      apply_sensor_noise(b);
-      return;
-    }
-    if (skip_repeats) detect_repeats(b, dist, old_heading);
+    const Mask in_charger =
+        w.charger_test == ChargerTest::centre
+            ? (nx >= ch.x0) & (nx <= ch.x1) & (ny >= ch.y0) & (ny <= ch.y1)
+            : ~in_obstacle & (mx >= ch.x0) & (mx <= ch.x1) & (my >= ch.y0) & (my <= ch.y1);
+    store(charged[b], in_charger ? splat(1.0) : splat(0.0));
+    store(lane_in[kDx], nx - px);
+    store(lane_in[kDy], ny - py);
+    store(x[b], nx);
+    store(y[b], ny);
   }
 
   // Which lanes of a block will repeat their last move exactly, as long as the fitness task
@@ -570,35 +618,52 @@ struct KernelState {
   // step is the same. A lane spins in free space when it turns in place (distance 0) farther
   // than a whisker's reach from every wall and obstacle: only its heading changes, and no
   // whisker can touch whatever the heading.
-  void detect_repeats(int b, const double* dist, const Lane& old_heading) {
+  void detect_repeats(int b) {
     const Lane* now = &in[static_cast<std::size_t>(b) * inputs];
     const Lane* before = &prev_in[static_cast<std::size_t>(b) * inputs];
-    bool same[kLanes], fixed[kLanes], free[kLanes];
-    for (int k = 0; k < kLanes; ++k) same[k] = fixed[k] = true;
-    for (int i = kDx; i < inputs; ++i) same_bits(now[i], before[i], same);
-    same_bits(heading[b], old_heading, fixed);
-    const double* px = x[b].data();
-    const double* py = y[b].data();
-    const double* dx = now[kDx].data();
-    const double* dy = now[kDy].data();
-    const double reach = whisker_reach;
-    const double width = config.world.width, height = config.world.height;
-    for (int k = 0; k < kLanes; ++k)
-      free[k] = px[k] - reach >= 0.0 && px[k] + reach <= width && py[k] - reach >= 0.0 &&
-                py[k] + reach <= height;
-    for (const Rect& o : config.world.obstacles) {
-      const double x0 = o.x0 - reach, x1 = o.x1 + reach, y0 = o.y0 - reach, y1 = o.y1 + reach;
-      for (int k = 0; k < kLanes; ++k)
-        free[k] = free[k] && (px[k] < x0 || px[k] > x1 || py[k] < y0 || py[k] > y1);
+    std::uint8_t* out_repeat = &repeat[static_cast<std::size_t>(b) * kLanes];
+    // A fixed point, a spin and a spin cycle do not move: most blocks have no such lane.
+    Mask still = (vec(now[kDx]) == 0.0) & (vec(now[kDy]) == 0.0);
+    Mask fixed{}, spin{};
+    if (any(still)) {
+      for (int i = kDx; i < inputs; ++i) still &= same_bits(vec(now[i]), vec(before[i]));
+      fixed = same_bits(vec(heading[b]), vec(old_heading[b]));
+      const Vec px = vec(x[b]), py = vec(y[b]);
+      const double reach = whisker_reach;
+      const double width = config.world.width, height = config.world.height;
+      Mask free = (px - reach >= 0.0) & (px + reach <= width) & (py - reach >= 0.0) &
+                  (py + reach <= height);
+      for (const Rect& o : config.world.obstacles) {
+        const double x0 = o.x0 - reach, x1 = o.x1 + reach, y0 = o.y0 - reach, y1 = o.y1 + reach;
+        free &= (px < x0) | (px > x1) | (py < y0) | (py > y1);
+      }
+      spin = free & (vec(dist[b]) == 0.0);
     }
-    std::uint8_t* out = &repeat[static_cast<std::size_t>(b) * kLanes];
-    for (int k = 0; k < kLanes; ++k) {
-      const bool still = same[k] && dx[k] == 0.0 && dy[k] == 0.0;
-      out[k] = !still                        ? kChanging
-               : fixed[k]                    ? kFixedPoint
-               : (dist[k] == 0.0 && free[k]) ? kSpinInFreeSpace
-                                             : kChanging;
+
+    // Cycles: the state after this move against the snapshot taken snap_age moves ago. The
+    // battery input compared is the one of this move; after_move checks that the task keeps it.
+    const Lane* snap = &snap_in[static_cast<std::size_t>(b) * inputs];
+    const Lane* pose = &snap_pose[static_cast<std::size_t>(b) * 4];
+    snap_turns[static_cast<std::size_t>(b) * kCycleWindow + snap_age - 1] = turn[b];
+    const Mask spin_since = (vec(snap_spin[b]) != 0.0) & spin;
+    const Mask flag_since = (vec(snap_flag[b]) != 0.0) & same_bits(vec(charged[b]), vec(pose[3]));
+    store(snap_spin[b], spin_since ? splat(1.0) : splat(0.0));
+    store(snap_flag[b], flag_since ? splat(1.0) : splat(0.0));
+    Mask back =
+        flag_since & same_bits(vec(x[b]), vec(pose[0])) & same_bits(vec(y[b]), vec(pose[1]));
+    if (!any(still) && !any(back)) {  // the usual case: every lane is on its way
+      std::fill_n(out_repeat, kLanes, kChanging);
+      return;
     }
+    for (int i = 0; i < inputs; ++i) back &= same_bits(vec(now[i]), vec(snap[i]));
+    const Mask cycle = back & same_bits(vec(heading[b]), vec(pose[2]));
+    const Mask spin_cycle = back & spin_since;
+    const Mask code = (still & fixed)  ? Mask{} + std::int64_t{kFixedPoint}
+                      : (still & spin) ? Mask{} + std::int64_t{kSpinInFreeSpace}
+                      : cycle          ? Mask{} + std::int64_t{kCycle}
+                      : spin_cycle     ? Mask{} + std::int64_t{kSpinCycle}
+                                       : Mask{} + std::int64_t{kChanging};
+    for (int k = 0; k < kLanes; ++k) out_repeat[k] = static_cast<std::uint8_t>(code[k]);
   }
 
   // The heading after `moves` more turns of the lane's last turn, by the kernel's own rule.
@@ -608,7 +673,9 @@ struct KernelState {
       const double inverse = 1.0 / two_pi;
       for (int m = 0; m < moves; ++m) {
         h = h + step;
-        h = h - two_pi * std::floor(h * inverse);
+        const double turns = h * inverse;
+        // floor(turns) is +0 for turns in (0, 1), and h - two_pi * +0 is h: skip the floor.
+        if (!(turns > 0.0 && turns < 1.0)) h = h - two_pi * std::floor(turns);
         h = h >= two_pi ? h - two_pi : h;
       }
       return h;
@@ -625,7 +692,7 @@ struct KernelState {
     return table;
   }
 
-  void apply_motor_noise(int b, Lane& left, Lane& right) const {
+  void apply_motor_noise(int b, Vec& left, Vec& right) const {
     for (int k = 0; k < kLanes; ++k) {
       int t = 0;
       const NoiseTable* table = noise_of(b * kLanes + k, t);
@@ -672,18 +739,85 @@ struct KernelState {
     }
     move.charged = charged[b][k] > 0;
     ++tick[slot];
+    if (quiet_made[slot] > 0) {
+      task.skip_moves(slot, quiet_made[slot]);
+      quiet_made[slot] = 0;
+    }
+    quiet_left[slot] = 0;
     const bool done = task.after_move(slot, move, cell_map);
+    quiet_marks[slot] = task.marks_cells(slot);
     const double battery = task.battery_input(slot);
     in[static_cast<std::size_t>(b) * inputs + kBattery][k] = battery;
-    if (done || repeat[slot] == kChanging) return done;
-    if (battery != prev_in[static_cast<std::size_t>(b) * inputs + kBattery][k]) return false;
+    if (done) return true;
     const int moves = task.idle_moves(slot, move.charged);
     if (moves == 0) return false;
-    if (repeat[slot] == kSpinInFreeSpace)
-      heading[b][k] = advance_heading(heading[b][k], turn[b][k], moves);
-    tick[slot] += moves;
-    task.skip_moves(slot, moves);
+    if (repeat[slot] != kChanging &&
+        battery == prev_in[static_cast<std::size_t>(b) * inputs + kBattery][k]) {
+      // A repeat goes on until the phase's last move; a cycle for as many whole cycles as fit
+      // before it, which bring the lane back to this very state (its heading turned on).
+      const int period = repeat[slot] >= kCycle ? snap_age : 1;
+      const int skipped = moves / period * period;
+      if (skipped > 0) {
+        if (repeat[slot] == kSpinInFreeSpace)
+          heading[b][k] = advance_heading(heading[b][k], turn[b][k], skipped);
+        if (repeat[slot] == kSpinCycle) {
+          const Lane* turns = &snap_turns[static_cast<std::size_t>(b) * kCycleWindow];
+          double h = heading[b][k];
+          for (int m = 0; m < skipped; m += period)
+            for (int j = 0; j < period; ++j) h = advance_heading(h, turns[j][k], 1);
+          heading[b][k] = h;
+        }
+        tick[slot] += skipped;
+        task.skip_moves(slot, skipped);
+        return false;
+      }
+    }
+    if (quiet_moves) {
+      quiet_left[slot] = moves;
+      quiet_charged[slot] = move.charged;
+    }
     return false;
+  }
+
+  // A quiet move leaves the task's state unchanged but for its step count (idle_moves): it
+  // marks no new cell (or the task marks none now: marks_cells), keeps the charger flag, and
+  // the task allows more of them. The kernel
+  // only counts it and hands the count over before the task's next move (skip_moves). Exact
+  // repeats go the task's way, which skips them all at once. Counts block b's quiet moves and
+  // returns a bit for each of its `lanes` lanes whose move the task must see.
+  unsigned count_quiet(int b, int lanes) {
+    const std::size_t first = static_cast<std::size_t>(b) * kLanes;
+    int* left = &quiet_left[first];
+    int* made = &quiet_made[first];
+    int* moves = &tick[first];
+    const std::uint8_t* repeats = &repeat[first];
+    const std::uint8_t* flag_then = &quiet_charged[first];
+    const std::uint8_t* marks = &quiet_marks[first];
+    const double* flag = charged[b].data();
+    const int* c0 = &cells.col0[first];
+    const int* c1 = &cells.col1[first];
+    const int* r0 = &cells.row0[first];
+    const int* r1 = &cells.row1[first];
+    const std::uint64_t* visited = cells.bits(static_cast<int>(first));
+    const int words = cells.words_per_lane, columns = cells.columns;
+    unsigned seen = 0;
+    for (int k = 0; k < lanes; ++k) {
+      // The range has one cell, or two or four on a border: its corners are all its cells.
+      const std::uint64_t* lane_bits = visited + k * words;
+      const auto marked = [&](int r, int c) -> unsigned {  // 0 or 1
+        const int index = r * columns + c;
+        return lane_bits[index >> 6] >> (index & 63) & 1;
+      };
+      const unsigned all_marked =
+          marked(r0[k], c0[k]) & marked(r0[k], c1[k]) & marked(r1[k], c0[k]) & marked(r1[k], c1[k]);
+      const bool quiet = (left[k] > 0) & (repeats[k] == kChanging) &
+                         ((flag[k] > 0) == (flag_then[k] != 0)) & ((marks[k] == 0) | all_marked);
+      left[k] -= quiet;
+      made[k] += quiet;
+      moves[k] += quiet;
+      seen |= unsigned{!quiet} << k;
+    }
+    return seen;
   }
 
   // Moves slot `from` into slot `to` (both state and weights).
@@ -698,12 +832,21 @@ struct KernelState {
     copy_lanes(prev_in, inputs);
     copy_lanes(w_ih, inputs * hidden);
     copy_lanes(w_ho, hidden * NetworkShape::kOutputs);
+    copy_lanes(snap_in, inputs);
+    copy_lanes(snap_pose, 4);
+    copy_lanes(snap_spin, 1);
+    copy_lanes(snap_flag, 1);
+    copy_lanes(snap_turns, kCycleWindow);
     for (auto* v : {&x, &y, &heading, &cos_h, &sin_h, &charged, &mark_x, &mark_y, &turn})
       (*v)[bt][kt] = (*v)[bf][kf];
     particle[to] = particle[from];
     noise[to] = noise[from];
     tick[to] = tick[from];
     repeat[to] = repeat[from];
+    quiet_left[to] = quiet_left[from];
+    quiet_made[to] = quiet_made[from];
+    quiet_charged[to] = quiet_charged[from];
+    quiet_marks[to] = quiet_marks[from];
     std::visit([&](auto& t) { t.move_slot(from, to); }, task);
     cells.move_slot(from, to);
   }
@@ -809,6 +952,7 @@ struct KernelState {
     // A recorded path has one point per move, so it takes every move; with noise no two moves
     // are the same.
     skip_repeats = !kRecord && !noisy;
+    quiet_moves = !kRecord;
     for (int b = 0; b < blocks; ++b) initial_sensors(b);
     for (int p = 0; p < count && !setups.empty(); ++p) {
       if (!setups[p].carried_inputs) continue;
@@ -821,35 +965,36 @@ struct KernelState {
     end_charged.resize(count);
     int active = count;
     while (active > 0) {
-      const int active_blocks = (active + kLanes - 1) / kLanes;
-      for (int b = 0; b < active_blocks; ++b) {
-        live = std::min(kLanes, active - b * kLanes);
-        step_block(b);
-      }
-      live = kLanes;
-      for (int slot = active - 1; slot >= 0; --slot) {
-        bool done;
-        if constexpr (kRecord) {
-          // One evaluation (slot 0): its move `step` and the cells this move marked, as the
-          // simulator's own bitmap marked them.
-          const int step = tick[0];
-          RecordingCells recording{cells, record->cells};
-          const std::size_t marked = record->cells ? record->cells->size() : 0;
-          done = after_move(task, slot, recording);
-          const Phase phase = task.phase(0);
-          if (record->path) record->path->push_back({x[0][0], y[0][0], phase});
-          if (record->cells)
-            for (std::size_t i = marked; i < record->cells->size(); ++i)
-              (*record->cells)[i].step = step, (*record->cells)[i].phase = phase;
-        } else {
-          done = after_move(task, slot, cells);
+      step_blocks(active);
+      // The task sees the other moves, from the last slot down: a finished slot takes the last
+      // active one, which has made its move already.
+      for (int b = (active - 1) / kLanes; b >= 0; --b)
+        for (unsigned lanes = busy[b]; lanes != 0;) {
+          const int k = std::bit_width(lanes) - 1;
+          lanes &= ~(1u << k);
+          const int slot = b * kLanes + k;
+          bool done;
+          if constexpr (kRecord) {
+            // One evaluation (slot 0): its move `step` and the cells this move marked, as the
+            // simulator's own bitmap marked them.
+            const int step = tick[0];
+            RecordingCells recording{cells, record->cells};
+            const std::size_t marked = record->cells ? record->cells->size() : 0;
+            done = after_move(task, slot, recording);
+            const Phase phase = task.phase(0);
+            if (record->path) record->path->push_back({x[0][0], y[0][0], phase});
+            if (record->cells)
+              for (std::size_t i = marked; i < record->cells->size(); ++i)
+                (*record->cells)[i].step = step, (*record->cells)[i].phase = phase;
+          } else {
+            done = after_move(task, slot, cells);
+          }
+          if (!done) continue;
+          results[particle[slot]] = task.result(slot);
+          capture_end(slot);
+          --active;
+          if (slot != active) move_slot(active, slot);
         }
-        if (!done) continue;
-        results[particle[slot]] = task.result(slot);
-        capture_end(slot);
-        --active;
-        if (slot != active) move_slot(active, slot);
-      }
     }
   }
 };
