@@ -49,6 +49,12 @@ find_package(GTest REQUIRED)
 include(cmake/package.cmake)
 add_subdirectory(stats)
 add_subdirectory(lib)
+# The sanitizer presets compile at -O1 -g1 (line tables: stack traces keep file and line): at
+# -O2 -g a large test file took 2.2 times the compile time. The simulator kernel, where the
+# tests spend their run time, keeps -O2.
+if(MIGHTYSIM_SANITIZE OR MIGHTYSIM_TSAN)
+  target_compile_options(mightysim_sim PRIVATE -O2)
+endif()
 add_subdirectory(reports)
 add_subdirectory(apps)
 mightysim_install_package()
