@@ -1,6 +1,7 @@
 #pragma once
 // Lane math of the lockstep kernel (private to lib/sim): the SIMD lane type and the vectorised
-// sin, cos and logistic function. Header-only, so the kernel's one translation unit inlines it.
+// sin, cos and logistic function (the listing profile's libm math is listing_math.hpp).
+// Header-only, so the kernel's one translation unit inlines it.
 #include <Eigen/Core>
 #include <bit>
 #include <cmath>
@@ -141,16 +142,6 @@ inline void sigmoid_vector(const double* in, double* result, int count) {
     double scale;
     std::memcpy(&scale, &bits, sizeof scale);
     result[k] = 1.0 / (1.0 + p * scale);
-  }
-}
-
-// The logistic function with libm's exp, as the listing: only the first `lanes` lanes of each
-// block of kLanes values are computed, since libm is paid per lane, not per vector; the rest of
-// a part-filled block is stale.
-inline void sigmoid_libm(const double* in, double* result, int count, int lanes) {
-  for (int base = 0; base < count; base += kLanes) {
-    for (int k = 0; k < lanes; ++k) result[base + k] = 1.0 / (1.0 + std::exp(-in[base + k]));
-    for (int k = lanes; k < kLanes; ++k) result[base + k] = 0.5;
   }
 }
 

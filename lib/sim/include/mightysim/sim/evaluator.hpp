@@ -19,7 +19,7 @@ struct SensorReading {
 SensorReading sense_at(const ModelConfig& config, const Pose& pose);
 
 namespace detail {
-struct KernelState;
+struct EvaluatorState;
 }
 
 class Evaluator {
@@ -54,7 +54,7 @@ class Evaluator {
 
  private:
   NetworkShape shape_;
-  std::unique_ptr<detail::KernelState> state_;
+  std::unique_ptr<detail::EvaluatorState> state_;
 };
 
 }  // namespace mightysim
