@@ -40,6 +40,18 @@ TEST(FitnessRegistry, ListsEveryFunctionWithItsParameters) {
   }
 }
 
+// The registry says which function wraps another (robust), and the kernel's plan carries the
+// wrapper's protocol: no code needs a function's name to tell.
+TEST(FitnessRegistry, SaysWhichFunctionWrapsABase) {
+  for (const auto& f : fitness_functions()) {
+    EXPECT_EQ(f.wraps_a_base, f.name == "robust") << f.name;
+    ModelConfig c;
+    c.fitness.function = f.name;
+    const FitnessPlan plan = fitness_plan(c.fitness, c.fitness_context());
+    EXPECT_EQ(plan.robust.has_value(), f.wraps_a_base) << f.name;
+  }
+}
+
 TEST(FitnessFunctions, CoverageOnlyStopsAfterPhaseOne) {
   // From (30, 10) west: 10 coverage moves mark 6 cells (see fitness_test.cpp); no charge phase.
   ModelConfig c = scripted_config(30, 10, std::numbers::pi);

@@ -227,8 +227,11 @@ std::vector<Parameter> build_parameters() {
                                  "half-width of the box of pso.boundary, per weight; > 0 and >= "
                                  "pso.init_range unless pso.boundary = none"));
   {
+    std::string names;  // the registry's, in its order
+    for (const auto& function : fitness_functions())
+      names += (names.empty() ? "" : ", ") + function.name;
     Parameter p{
-        "fitness.function", "", "two_phase, coverage_only, charge_only, weighted, battery, robust",
+        "fitness.function", "", names,
         "fitness function (text: two_phase); mightysim fitness --list shows each one's keys"};
     p.get = [](const M& c) { return std::vector{c.fitness.function}; };
     p.set = [](M& c, const std::vector<std::string>& v) {

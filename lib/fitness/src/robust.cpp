@@ -78,7 +78,7 @@ FitnessFunction robust_function() {
       [](const FitnessConfig& c, const FitnessContext& context) {
         const std::string base = fitness_text(c, "base");
         const FitnessFunction* f = find_fitness_function(base);
-        if (!f || f->name == "robust")
+        if (!f || f->wraps_a_base)
           throw InputError(
               fmt::format("fitness.base = {}: must name a function other than robust", base));
         const double episodes = fitness_real(c, "episodes");
@@ -130,7 +130,8 @@ FitnessFunction robust_function() {
         FitnessConfig base = c;
         base.function = fitness_text(c, "base");
         return fitness_max(base, context);
-      }};
+      },
+      /*wraps_a_base=*/true};
 }
 
 }  // namespace mightysim

@@ -207,6 +207,9 @@ struct FitnessFunction {
   // The highest fitness the function can give under the (validated) config, derived from its
   // parameters; nullopt when it has no finite bound. summary.json's `fitness_max`.
   std::function<std::optional<double>(const FitnessConfig&, const FitnessContext&)> fitness_max;
+  // A wrapper (robust) runs another function, fitness.base, under its own protocol; no
+  // wrapper can be a base. The registry says so, so that no code compares function names.
+  bool wraps_a_base = false;
 };
 
 const std::vector<FitnessFunction>& fitness_functions();
