@@ -4,6 +4,9 @@
 // battery, the network its delay lines (network.hpp).
 namespace mightysim::detail {
 
+// The robot's inputs are kDx .. kFirstDelaySlot - 1 (the displacement, then the sensors): a new
+// sensor is a slot before kFirstDelaySlot here, NetworkShape::kSensors one more and its code
+// in robot.hpp.
 enum Input : int { kBattery = 0, kDx, kDy, kLeftWhisker, kRightWhisker, kIr, kFirstDelaySlot };
 
 }  // namespace mightysim::detail

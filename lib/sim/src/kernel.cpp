@@ -262,7 +262,8 @@ void Kernel::run_task(Task& task, std::span<const double> positions,
   for (int p = 0; p < count && !setups.empty(); ++p) {
     if (!setups[p].carried_inputs) continue;
     Lane* lane_in = net_.inputs_of(p / kLanes);
-    for (int i = kDx; i <= kIr; ++i) lane_in[i][p % kLanes] = setups[p].carried_inputs[i];
+    for (int i = kDx; i < kFirstDelaySlot; ++i)
+      lane_in[i][p % kLanes] = setups[p].carried_inputs[i];
     robot_.charged[p / kLanes][p % kLanes] = setups[p].carried_charged;
   }
   end_inputs_.resize(static_cast<std::size_t>(count) * net_.inputs);

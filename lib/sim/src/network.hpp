@@ -15,6 +15,8 @@
 
 namespace mightysim::detail {
 
+static_assert(kFirstDelaySlot == NetworkShape::kSensors, "the input layout is NetworkShape's");
+
 struct NetworkLanes {
   NetworkShape shape;
   int inputs = 0, hidden = 0;
