@@ -1,6 +1,6 @@
 #pragma once
 // Controller shape and the weights file. The forward pass itself lives in the lockstep kernel
-// (evaluator.cpp); `forward_reference` is a plain one-network version used by tests.
+// (lib/sim/src/network.hpp); `forward_reference` is a plain one-network version used by tests.
 #include <filesystem>
 #include <span>
 #include <vector>
