@@ -1,4 +1,5 @@
 add_executable(engine_tests
+  allocation_test.cpp
   cells_test.cpp
   fitness_functions_test.cpp
   fitness_test.cpp
