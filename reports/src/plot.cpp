@@ -344,13 +344,13 @@ std::string line_chart_svg(const LineChart& chart) {
 
 std::string world_figure_svg(const WorldFigure& fig) {
   const std::size_t k = std::max<std::size_t>(fig.panels.size(), 1);
-  const std::size_t cols = std::min<std::size_t>(k, 3);
+  const std::size_t cols = std::min<std::size_t>(k, std::max<std::size_t>(fig.columns, 1));
   const std::size_t rows = (k + cols - 1) / cols;
   // Every panel is panel_width wide; the row height fits the tallest world.
   double aspect = fig.panels.empty() ? 1.0 : 0.0;
   for (const auto& p : fig.panels) aspect = std::max(aspect, p.world.height / p.world.width);
   const double pw = fig.panel_width, ph = pw * aspect;
-  const double pad_left = 40, pad_top = 46, pad_bottom = 30, pad_right = 18;
+  const double pad_left = 58, pad_top = 46, pad_bottom = 44, pad_right = 18;
   const double cell_w = pad_left + pw + pad_right, cell_h = pad_top + ph + pad_bottom;
   const double title_h = 40;
   const double width = std::max(cols * cell_w + 20, 560.0);
@@ -361,7 +361,7 @@ std::string world_figure_svg(const WorldFigure& fig) {
   };
   const std::vector<Item> items = {{"obstacle", "obstacle"},
                                    {"charger", "charger"},
-                                   {"cell", "coverage cell the path visits"},
+                                   {"cell", "cell the simulator marked (best_cells.tsv)"},
                                    {"coverage", "coverage phase"},
                                    {"charge", "return-to-charger phase"},
                                    {"start", "start"},
@@ -394,7 +394,8 @@ std::string world_figure_svg(const WorldFigure& fig) {
     const double wh = w.height * s;
     const auto X = [&](double x) { return ox + x * s; };
     const auto Y = [&](double y) { return oy + (w.height - y) * s; };
-    out += fmt::format("<g class=\"panel\" data-index=\"{}\">\n", p);
+    out += fmt::format("<g class=\"panel\" data-condition=\"{}\"{}>\n", xml_escape(panel.condition),
+                       panel.run >= 0 ? fmt::format(" data-run=\"{}\"", panel.run) : "");
     // Titles, shrunk to the panel width when long.
     const double avail = pw + pad_left;
     const double tsize = std::min(14.0, 14.0 * avail / std::max(1.0, text_width(panel.title, 14)));
@@ -409,33 +410,21 @@ std::string world_figure_svg(const WorldFigure& fig) {
     out += fmt::format("<rect x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\" fill=\"#ffffff\"/>\n",
                        px(ox), px(oy), px(pw), px(wh));
     out += fmt::format("<g clip-path=\"url(#world{})\">\n", p);
-    // Cells the coverage phase passes through (the cell of each point), merged into row runs.
+    // The marked cells, each once, in the order first marked.
     const int ncols = static_cast<int>(std::ceil(w.width / w.cell - 1e-9));
     const int nrows = static_cast<int>(std::ceil(w.height / w.cell - 1e-9));
     if (ncols > 0 && nrows > 0 && static_cast<long>(ncols) * nrows <= 1'000'000) {
-      std::vector<char> visited(static_cast<std::size_t>(ncols) * nrows, 0);
-      const auto visit = [&](double x, double y) {
-        const int c = std::clamp(static_cast<int>(std::floor(x / w.cell)), 0, ncols - 1);
-        const int r = std::clamp(static_cast<int>(std::floor(y / w.cell)), 0, nrows - 1);
-        visited[static_cast<std::size_t>(r) * ncols + c] = 1;
-      };
-      if (!panel.path.empty()) visit(w.start_x, w.start_y);
-      for (const auto& pt : panel.path)
-        if (pt.phase == results::Phase::coverage) visit(pt.x, pt.y);
-      for (int r = 0; r < nrows; ++r) {
-        for (int c = 0; c < ncols;) {
-          if (!visited[static_cast<std::size_t>(r) * ncols + c]) {
-            ++c;
-            continue;
-          }
-          int e = c;
-          while (e < ncols && visited[static_cast<std::size_t>(r) * ncols + e]) ++e;
-          out += fmt::format(
-              "<rect class=\"visited\" x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\" "
-              "fill=\"#cfe3f3\"/>\n",
-              px(X(c * w.cell)), px(Y((r + 1) * w.cell)), px((e - c) * w.cell * s), px(w.cell * s));
-          c = e;
-        }
+      std::vector<char> drawn(static_cast<std::size_t>(ncols) * nrows, 0);
+      for (const auto& cell : panel.cells) {
+        if (cell.column < 0 || cell.column >= ncols || cell.row < 0 || cell.row >= nrows) continue;
+        char& seen = drawn[static_cast<std::size_t>(cell.row) * ncols + cell.column];
+        if (seen) continue;
+        seen = 1;
+        out += fmt::format(
+            "<rect class=\"cell\" x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\" "
+            "fill=\"#cfe3f3\"/>\n",
+            px(X(cell.column * w.cell)), px(Y((cell.row + 1) * w.cell)), px(w.cell * s),
+            px(w.cell * s));
       }
       if (w.cell * s >= 3) {  // a grid finer than 3 px is only grey
         std::string d;
@@ -521,6 +510,14 @@ std::string world_figure_svg(const WorldFigure& fig) {
                          px(ox - 4), px(Y(v)), px(ox), px(Y(v)));
       text(out, ox - 7, Y(v) + 4, tick_label(v, yt.decimals), 11, "end");
     }
+    double ylab_w = 0;
+    for (double v : yt.values)
+      ylab_w = std::max(ylab_w, text_width(tick_label(v, yt.decimals), 11));
+    text(out, ox + pw / 2, oy + wh + 34, "x (world units)", 12, "middle", "class=\"axis-title\"");
+    const double yx = ox - 7 - ylab_w - 10;
+    text(out, yx, oy + wh / 2, "y (world units)", 12, "middle",
+         fmt::format("class=\"axis-title\" transform=\"rotate(-90 {} {})\"", px(yx),
+                     px(oy + wh / 2)));
     out += "</g>\n";
   }
 

@@ -63,12 +63,15 @@ std::string with_members(const Json& object, const std::string& members) {
 }
 
 // A run's metadata, its path's coordinates as JSON arrays (the shortest text that reads back to
-// the same double, so the page holds best_path.tsv's exact values) and its phases as one letter
-// per point: c = coverage, h = charge (home). The arrays are written as text: a study of 10000
-// moves per path embeds millions of numbers, too many to hold as JSON values first.
+// the same double, so the page holds best_path.tsv's exact values), its phases as one letter
+// per point: c = coverage, h = charge (home), and from results format 2 on the cells the
+// simulator marked (best_cells.tsv) as one flat array step, column, row, ... The arrays are
+// written as text: a study of 10000 moves per path embeds millions of numbers, too many to hold
+// as JSON values first.
 void append_run(std::string& out, const results::ResultsFolder& r,
                 const results::ConditionResults& c, const results::Trial& t) {
-  const fs::path file = results::trial_dir(r.dir, c.condition.name, t.run) / "best_path.tsv";
+  const fs::path dir = results::trial_dir(r.dir, c.condition.name, t.run);
+  const fs::path file = dir / "best_path.tsv";
   const auto points = results::read_best_path(file);
   Json meta;
   meta["run"] = t.run;
@@ -77,6 +80,10 @@ void append_run(std::string& out, const results::ResultsFolder& r,
   meta["coverage"] = t.coverage;
   meta["charge"] = t.charge;
   meta["cells"] = t.cells;
+  if (t.replayed) {  // the replay the path and the cells come from
+    meta["replayed_fitness"] = t.replayed->fitness;
+    meta["replayed_cells"] = t.replayed->cells;
+  }
   std::string xs = ",\"x\":[", ys = ",\"y\":[", phases = ",\"phase\":\"";
   for (std::size_t i = 0; i < points.size(); ++i) {
     const auto& p = points[i];
@@ -89,7 +96,20 @@ void append_run(std::string& out, const results::ResultsFolder& r,
     ys += fmt::format("{}", p.y);
     phases += p.phase == results::Phase::coverage ? 'c' : 'h';
   }
-  out += with_members(meta, xs + "]" + ys + "]" + phases + "\"");
+  std::string marks;
+  if (r.manifest.format_version() >= 2) {
+    marks = ",\"marks\":[";
+    bool first = true;
+    for (const auto& m : results::read_best_cells(dir / "best_cells.tsv")) {
+      if (m.step < 0 || static_cast<std::size_t>(m.step) >= points.size())
+        throw InputError(fmt::format("{}: step {} is not a move of best_path.tsv ({} moves)",
+                                     (dir / "best_cells.tsv").string(), m.step, points.size()));
+      marks += fmt::format("{}{},{},{}", first ? "" : ",", m.step, m.column, m.row);
+      first = false;
+    }
+    marks += "]";
+  }
+  out += with_members(meta, xs + "]" + ys + "]" + phases + "\"" + marks);
 }
 
 std::string data_text(const results::ResultsFolder& r, const std::vector<Table1Row>& table1,

@@ -103,33 +103,26 @@
     return { columns: Math.ceil(w.width / w.cell), rows: Math.ceil(w.height / w.cell) };
   }
 
-  // Column (or row) range whose closed interval [i*cell, (i+1)*cell] contains v: the
-  // simulator's cell_range (lib/src/evaluator.cpp), in the same double arithmetic.
-  function cellRange(v, cell, count) {
-    var i = Math.trunc(v / cell);
-    i = Math.min(Math.max(i, 0), count - 1);
-    if (i * cell > v && i > 0) --i;
-    if ((i + 1) * cell < v && i + 1 < count) ++i;
-    var first = i, last = i;
-    if (i > 0 && v === i * cell) first = i - 1;
-    if (i + 1 < count && v === (i + 1) * cell) last = i + 1;
-    return [first, last];
+  // The cells (row * columns + column) each move marked, from best_cells.tsv (run.marks: step,
+  // column, row per cell, in the order the simulator marked them): the page never derives cells
+  // from the path. A results folder of format 1 records none.
+  function marksByStep(condition, run) {
+    var grid = gridOf(condition.world), out = new Array(run.x.length);
+    var marks = run.marks || [];
+    for (var k = 0; k + 2 < marks.length; k += 3) {
+      var step = marks[k];
+      (out[step] = out[step] || []).push(marks[k + 2] * grid.columns + marks[k + 1]);
+    }
+    return out;
   }
 
-  // The cells (row * columns + column) that move i of the run marks. The one place that decides
-  // coverage: a point marks the cells whose closed square contains it, in the phases in which
-  // the fitness function marks cells (two_phase and its variants: the coverage phase; battery:
-  // every move).
-  function cellsMarkedByMove(condition, run, i) {
-    var fn = configValue(condition, 'fitness.function', 'two_phase');
-    if (fn !== 'battery' && run.phase.charAt(i) !== 'c') return [];
-    var w = condition.world, grid = gridOf(w);
-    var cols = cellRange(run.x[i], w.cell, grid.columns);
-    var rows = cellRange(run.y[i], w.cell, grid.rows);
-    var out = [];
-    for (var r = rows[0]; r <= rows[1]; ++r)
-      for (var c = cols[0]; c <= cols[1]; ++c) out.push(r * grid.columns + c);
-    return out;
+  // The clean replay's result (summary.json's replayed), which the path and the cells are of;
+  // a format 1 folder has only the recorded one.
+  function replayedFitness(run) {
+    return run.replayed_fitness !== undefined ? run.replayed_fitness : run.fitness;
+  }
+  function replayedCells(run) {
+    return run.replayed_cells !== undefined ? run.replayed_cells : run.cells;
   }
 
   function inRect(rect, x, y) {
@@ -137,14 +130,13 @@
   }
 
   // Why the fitness after each step cannot be derived from the path alone ('' when it can).
-  function notDerivable(condition) {
+  function notDerivable(condition, run) {
+    if (!run.marks)
+      return 'this results folder (format 1) does not record the cells the simulator marked';
     var fn = configValue(condition, 'fitness.function', 'two_phase');
     var families = ['two_phase', 'coverage_only', 'charge_only', 'weighted', 'battery'];
     if (families.indexOf(fn) < 0)
       return 'fitness.function = ' + fn + ' is not replayed by the viewer';
-    if (configValue(condition, 'world.coverage_point', 'after_move') !== 'after_move')
-      return 'world.coverage_point = ' + configValue(condition, 'world.coverage_point', '') +
-             ' marks cells at a point the path file does not hold';
     if (fn !== 'battery' && configValue(condition, 'world.charger_test', 'centre') !== 'centre')
       return 'world.charger_test = ' + configValue(condition, 'world.charger_test', '') +
              ' tests a point the path file does not hold';
@@ -169,8 +161,9 @@
     var beta = fn === 'weighted' ? configNumber(condition, 'fitness.beta', 1) : 1;
     var survival = configNumber(condition, 'fitness.survival_weight', 0.05);
     var count = 0, coverageBonus = 0, chargeBonus = 0, jCoverage = 0, jCharge = 0;
+    var byStep = marksByStep(condition, run);
     for (var i = 0; i < n; ++i) {
-      var marked = cellsMarkedByMove(condition, run, i);
+      var marked = byStep[i] || [];
       for (var k = 0; k < marked.length; ++k)
         if (!firstStep[marked[k]]) {
           firstStep[marked[k]] = i + 1;
@@ -190,12 +183,13 @@
       }
       cells[i + 1] = count;
     }
-    var reason = notDerivable(condition);
-    if (!reason && fitness[n] !== run.fitness)
+    var reason = notDerivable(condition, run);
+    if (!reason && fitness[n] !== replayedFitness(run))
       reason = 'the replayed final fitness ' + fitnessText(fitness[n]) +
-               ' differs from summary.json\'s ' + fitnessText(run.fitness);
-    if (!reason && cells[n] !== run.cells)
-      reason = 'the replayed cell count ' + cells[n] + ' differs from summary.json\'s ' + run.cells;
+               ' differs from summary.json\'s ' + fitnessText(replayedFitness(run));
+    if (!reason && cells[n] !== replayedCells(run))
+      reason = 'the replayed cell count ' + cells[n] + ' differs from summary.json\'s ' +
+               replayedCells(run);
     return { n: n, cells: cells, fitness: fitness, firstStep: firstStep, grid: grid,
              exact: !reason, reason: reason };
   }
@@ -417,19 +411,20 @@
         '(' + fix3(x) + ', ' + fix3(y) + ')';
     var grid = gridOf(w), total = grid.columns * grid.rows;
     document.getElementById('readout-cells').textContent =
-        cells + ' of ' + total + (run ? ' (summary.json: ' + run.cells + ' at the end)' : '');
+        cells + ' of ' + total + (run ? ' (summary.json: ' + replayedCells(run) + ' at the end)' : '');
     var label = document.getElementById('readout-fitness-label');
     var value = document.getElementById('readout-fitness');
     var note = document.getElementById('fitness-note');
     if (run && view.replay.exact) {
       label.textContent = 'Fitness so far';
       value.textContent = fitnessText(fitness);
-      note.textContent = 'The fitness so far is replayed from the path (cells + the bonuses of ' +
+      note.textContent = 'The fitness so far is replayed from the path and the cells the ' +
+                         'simulator marked (best_cells.tsv; cells + the bonuses of ' +
                          'docs/fitness.md); at the last step it equals summary.json\'s final ' +
-                         'fitness, ' + fitnessText(run.fitness) + '.';
+                         'fitness of the clean replay, ' + fitnessText(replayedFitness(run)) + '.';
     } else {
       label.textContent = 'Final fitness';
-      value.textContent = run ? fitnessText(run.fitness) + ' (summary.json)' : '—';
+      value.textContent = run ? fitnessText(replayedFitness(run)) + ' (summary.json, clean replay)' : '—';
       note.textContent = run ? 'The fitness so far is not shown: ' + view.replay.reason +
                                '. Shown instead: the covered-cell count so far and the trial\'s ' +
                                'final fitness from summary.json.' : '';

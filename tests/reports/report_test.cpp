@@ -232,6 +232,114 @@ void check_figure8_against_csv(const fs::path& report) {
   }
 }
 
+// A panel of a world figure as drawn: its data attributes and the cells inside its element.
+struct DrawnPanel {
+  std::string condition;
+  int run = -1;  // -1: no data-run (no trial)
+  std::size_t cells = 0;
+  std::set<std::pair<std::string, std::string>> cell_corners;  // distinct (x, y) of the cells
+  std::size_t axis_titles = 0;
+};
+
+std::vector<DrawnPanel> drawn_panels(const std::string& svg) {
+  std::vector<DrawnPanel> out;
+  const std::string open = "<g class=\"panel\"";
+  for (auto at = svg.find(open); at != std::string::npos; at = svg.find(open, at + 1)) {
+    const auto tag_end = svg.find('>', at);
+    const std::string tag = svg.substr(at, tag_end - at);
+    DrawnPanel p;
+    std::smatch m;
+    if (std::regex_search(tag, m, std::regex("data-condition=\"([^\"]*)\""))) p.condition = m[1];
+    if (std::regex_search(tag, m, std::regex("data-run=\"([0-9]+)\""))) p.run = std::stoi(m[1]);
+    // The element ends at the </g> that closes it (it holds a <g> of its own).
+    int depth = 1;
+    std::size_t pos = tag_end + 1;
+    while (depth > 0) {
+      const auto next_open = svg.find("<g ", pos), next_close = svg.find("</g>", pos);
+      if (next_close == std::string::npos) throw std::runtime_error("unclosed panel");
+      if (next_open < next_close) {
+        ++depth;
+        pos = next_open + 3;
+      } else {
+        --depth;
+        pos = next_close + 4;
+      }
+    }
+    const std::string body = svg.substr(tag_end, pos - tag_end);
+    for (const auto& cell : svg_elements(body, "rect", "cell")) {
+      ++p.cells;
+      p.cell_corners.emplace(cell.at("x"), cell.at("y"));
+    }
+    p.axis_titles = count(body, "class=\"axis-title\"");
+    out.push_back(std::move(p));
+  }
+  return out;
+}
+
+nlohmann::json trial_summary(const fs::path& results, const std::string& condition, int run) {
+  return nlohmann::json::parse(
+      read_text(results / "trials" / condition / fmt::format("run{}", run) / "summary.json"));
+}
+
+// Every panel of both Figure 7 files shades as many distinct cells as its trial's summary.json
+// counts for the clean replay (read here, not through the results reader); the figure's cells
+// come from best_cells.tsv, a different file.
+void check_figure7_cells(const fs::path& results, const fs::path& report) {
+  const auto m = nlohmann::json::parse(read_text(results / "manifest.json"));
+  const std::size_t conditions = m["conditions"].size();
+  const std::size_t runs = m["study"]["runs"].get<std::size_t>();
+  for (const auto& [file, panels] : std::vector<std::pair<std::string, std::size_t>>{
+           {"figure7_best_paths.svg", conditions},
+           {"figure7_all_runs.svg", conditions * std::min<std::size_t>(runs, 30)}}) {
+    const auto drawn = drawn_panels(read_text(report / file));
+    ASSERT_EQ(drawn.size(), panels) << file;
+    std::size_t total = 0;
+    for (const auto& p : drawn) {
+      ASSERT_GE(p.run, 0) << file << " " << p.condition;
+      const auto summary = trial_summary(results, p.condition, p.run);
+      EXPECT_EQ(p.cells, summary["replayed"]["cells"].get<std::size_t>())
+          << file << ": " << p.condition << " run " << p.run;
+      EXPECT_EQ(p.cell_corners.size(), p.cells) << file << ": a cell drawn twice";
+      EXPECT_EQ(p.axis_titles, 2u) << file << ": " << p.condition << " run " << p.run;
+      total += p.cells;
+    }
+    EXPECT_GT(total, 0u) << file;
+  }
+}
+
+// replay.csv against every trial's summary.json, read here: one row per trial in manifest
+// order, difference = replayed - recorded. Returns the differences per condition.
+std::map<std::string, std::vector<double>> check_replay_csv(const fs::path& results,
+                                                            const fs::path& report) {
+  const auto m = nlohmann::json::parse(read_text(results / "manifest.json"));
+  const CsvFile csv = read_csv(report / "replay.csv");
+  EXPECT_EQ(csv.header, (std::vector<std::string>{"condition", "run", "recorded_fitness",
+                                                  "replayed_fitness", "difference"}));
+  std::map<std::string, std::vector<double>> out;
+  std::size_t row = 0;
+  for (const auto& c : m["conditions"]) {
+    const std::string name = c["name"].get<std::string>();
+    for (int k = 0; k < m["study"]["runs"].get<int>(); ++k, ++row) {
+      if (row >= csv.rows.size()) {
+        ADD_FAILURE() << "replay.csv has " << csv.rows.size() << " rows";
+        return out;
+      }
+      const auto& r = csv.rows[row];
+      const auto s = trial_summary(results, name, k);
+      const double recorded = s["fitness"].get<double>();
+      const double replayed = s["replayed"]["fitness"].get<double>();
+      EXPECT_EQ(r[0], name);
+      EXPECT_EQ(r[1], std::to_string(k));
+      EXPECT_EQ(num(r[2]), recorded) << name << " run " << k;
+      EXPECT_EQ(num(r[3]), replayed) << name << " run " << k;
+      EXPECT_EQ(num(r[4]), replayed - recorded) << name << " run " << k;
+      out[name].push_back(replayed - recorded);
+    }
+  }
+  EXPECT_EQ(row, csv.rows.size());
+  return out;
+}
+
 // rsvg-convert must render each figure; the PNG must have ink, unlike a blank render.
 void check_rendering(const fs::path& report) {
   TempDir tmp;
@@ -244,7 +352,8 @@ void check_rendering(const fs::path& report) {
       run_shell(fmt::format("rsvg-convert '{}' -o '{}'", blank_svg.string(), blank_png.string()));
   ASSERT_EQ(b.status, 0) << "rsvg-convert (Debian librsvg2-bin) is needed: " << b.err;
   EXPECT_EQ(png_ink_pixels(blank_png), 0u);
-  for (const char* name : {"figure8_average_fitness.svg", "figure7_best_paths.svg"}) {
+  for (const char* name :
+       {"figure8_average_fitness.svg", "figure7_best_paths.svg", "figure7_all_runs.svg"}) {
     const fs::path png = tmp.path() / (std::string(name) + ".png");
     const auto r =
         run_shell(fmt::format("rsvg-convert '{}' -o '{}'", (report / name).string(), png.string()));
@@ -302,7 +411,8 @@ TEST_F(RealStudy, WritesEveryFile) {
        {"report.md", "study.csv", "conditions.csv", "table1_best_fitness.csv", "final_fitness.csv",
         "curves.csv", "figure8_average_fitness.svg", "table2_ff_vs_td1.csv", "table3_ff_vs_td2.csv",
         "table4_td1_vs_td2.csv", "series_autocorrelation.csv", "run_level_pairs.csv",
-        "run_level_kruskal_wallis.csv", "figure7_best_paths.svg", "convergence.csv", "viewer.html"})
+        "run_level_kruskal_wallis.csv", "figure7_best_paths.svg", "figure7_all_runs.svg",
+        "convergence.csv", "replay.csv", "viewer.html"})
     EXPECT_TRUE(fs::exists(report() / f)) << f;
   for (const auto& e : fs::directory_iterator(report())) EXPECT_NE(e.path().extension(), ".tmp");
 }
@@ -353,6 +463,105 @@ TEST_F(RealStudy, Figure7DrawsEachConditionsBestPathInBothPhases) {
                                    row[t1.column("best_fitness")])),
               std::string::npos)
         << row[0];
+}
+
+TEST_F(RealStudy, Figure7ShadesTheCellsTheReplayCounted) {
+  check_figure7_cells(results(), report());
+}
+
+// The default profile starts every evaluation clean: the replay is the recorded result exactly.
+TEST_F(RealStudy, RecordedAndReplayedAgreeExactlyUnderTheCleanProfile) {
+  const auto differences = check_replay_csv(results(), report());
+  ASSERT_EQ(differences.size(), 3u);
+  for (const auto& [name, d] : differences) {
+    ASSERT_EQ(d.size(), 4u) << name;
+    for (double x : d) EXPECT_EQ(x, 0.0) << name;
+  }
+  const CsvFile csv = read_csv(report() / "replay.csv");
+  for (const auto& r : csv.rows) {
+    EXPECT_EQ(r[2], r[3]);
+    EXPECT_EQ(r[4], "0");
+  }
+  const std::string md = read_text(report() / "report.md");
+  EXPECT_NE(md.find("Over the study, 0 of 12 runs change by more than 1 %."), std::string::npos);
+  EXPECT_NE(md.find("so the two must agree exactly"), std::string::npos);
+}
+
+// The listing carries state between evaluations (fitness.state = carried): a recorded best may
+// replay otherwise from a clean state, and the report says by how much.
+class ListingStudy : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    dir_ = new TempDir();
+    const fs::path ini =
+        fs::path(MIGHTYSIM_TEST_DATA).parent_path().parent_path() / "configs" / "listing.ini";
+    const auto r = run_mightysim({"study", "--config", ini.string(), "--out", results().string(),
+                                  "--study.runs", "3", "--pso.generations", "10", "--pso.particles",
+                                  "5", "--fitness.coverage_steps", "300", "--fitness.charge_steps",
+                                  "300", "--threads", "2", "--quiet", "--no-report"});
+    ASSERT_EQ(r.status, 0) << r.err;
+    const auto rep = run_mightysim({"report", results().string()});
+    ASSERT_EQ(rep.status, 0) << rep.err;
+  }
+  static void TearDownTestSuite() {
+    delete dir_;
+    dir_ = nullptr;
+  }
+  static fs::path results() { return dir_->path() / "res"; }
+  static fs::path report() { return dir_->path() / "res" / "report"; }
+  static TempDir* dir_;
+};
+TempDir* ListingStudy::dir_ = nullptr;
+
+TEST_F(ListingStudy, ReplayCsvAndSectionGiveTheDifferencesOfTheSummaries) {
+  const auto differences = check_replay_csv(results(), report());
+  const std::string md = read_text(report() / "report.md");
+  std::size_t runs = 0, changed = 0, nonzero = 0;
+  for (const auto& [name, d] : differences) {
+    // The section's row: the mean difference, and the runs changed by more than 1 %.
+    std::size_t c = 0;
+    for (std::size_t k = 0; k < d.size(); ++k) {
+      const double recorded = trial_summary(results(), name, static_cast<int>(k))["fitness"];
+      if (std::fabs(d[k]) > 0.01 * std::fabs(recorded)) ++c;
+      if (d[k] != 0) ++nonzero;
+    }
+    std::string mean = fmt::format("{:.3f}", st::mean(d));
+    if (mean == "-0.000") mean = "0.000";
+    EXPECT_NE(md.find(fmt::format(" {} | {} of {} |", mean, c, d.size())), std::string::npos)
+        << name << ": mean difference " << mean << ", " << c << " changed";
+    runs += d.size();
+    changed += c;
+  }
+  EXPECT_GT(nonzero, 0u) << "no run of the carried-state study replays otherwise";
+  EXPECT_NE(
+      md.find(fmt::format("Over the study, {} of {} runs change by more than 1 %.", changed, runs)),
+      std::string::npos);
+  EXPECT_NE(md.find("This study carries state"), std::string::npos);
+}
+
+TEST_F(ListingStudy, Figure7ShadesTheReplaysCellsAndGivesBothFitnesses) {
+  check_figure7_cells(results(), report());
+  // Each condition's best run (highest recorded fitness): its panel and the caption give the
+  // recorded fitness and the clean replay's.
+  const std::string svg = read_text(report() / "figure7_best_paths.svg");
+  const std::string md = read_text(report() / "report.md");
+  const CsvFile t1 = read_csv(report() / "table1_best_fitness.csv");
+  for (const auto& row : t1.rows) {
+    const std::string& name = row[t1.column("condition")];
+    const int run = std::stoi(row[t1.column("best_run")]);
+    const auto s = trial_summary(results(), name, run);
+    const std::string both = fmt::format("recorded {}, clean replay {}", s["fitness"].get<double>(),
+                                         s["replayed"]["fitness"].get<double>());
+    EXPECT_NE(svg.find(fmt::format("run {}: {} ({} cells)", run, both,
+                                   s["replayed"]["cells"].get<int>())),
+              std::string::npos)
+        << both;
+    EXPECT_NE(md.find(fmt::format("{} run {}: {}", name, run, both)), std::string::npos) << both;
+  }
+}
+
+TEST_F(ListingStudy, FiguresRenderWithRsvgConvert) {
+  check_rendering(report());
 }
 
 TEST_F(RealStudy, RerunningGivesIdenticalFiles) {
@@ -752,4 +961,53 @@ TEST(ReportFigure8, EachLegendEntryShowsItsOwnBandColour) {
        at = svg.find("fill-opacity", at + 1))
     ++translucent;
   EXPECT_EQ(translucent, bands.size() + swatches.size());
+}
+
+// The band is drawn inside [0, fitness_max]; curves.csv keeps it unclipped.
+TEST(ReportFigure8, BandIsClippedToTheFeasibleRange) {
+  TempDir tmp;
+  FakeStudy f;
+  f.fitness_max = 510;  // the fake curves start at 500-519 and rise
+  write_fake_study(tmp.path() / "res", f);
+  write_report(tmp.path() / "res", tmp.path() / "rep", quiet());
+  const CsvFile cu = read_csv(tmp.path() / "rep" / "curves.csv");
+  double csv_high = 0;
+  for (const auto& r : cu.rows)
+    if (!r[cu.column("ci_high")].empty())
+      csv_high = std::max(csv_high, num(r[cu.column("ci_high")]));
+  ASSERT_GT(csv_high, 510) << "the test needs a band above fitness_max";
+  const std::string svg = read_text(tmp.path() / "rep" / "figure8_average_fitness.svg");
+  const auto yt = svg_elements(svg, "line", "ytick");
+  ASSERT_GE(yt.size(), 2u);
+  const double yv0 = num(yt.front().at("data-value")), yv1 = num(yt.back().at("data-value"));
+  const double yp0 = num(yt.front().at("y1")), yp1 = num(yt.back().at("y1"));
+  const double by = (yp1 - yp0) / (yv1 - yv0);
+  const auto bands = svg_elements(svg, "polygon", "band");
+  ASSERT_EQ(bands.size(), 2u);
+  double highest = 0;
+  for (const auto& b : bands) {
+    std::istringstream pts(b.at("points"));
+    std::string pt;
+    while (pts >> pt) {
+      const double v = yv0 + (num(pt.substr(pt.find(',') + 1)) - yp0) / by;
+      EXPECT_LE(v, 510 + 1e-2);
+      EXPECT_GE(v, -1e-2);
+      highest = std::max(highest, v);
+    }
+  }
+  EXPECT_NEAR(highest, 510, 1e-2);
+  const std::string md = read_text(tmp.path() / "rep" / "report.md");
+  EXPECT_NE(md.find("The band is clipped to the feasible range, from 0 (no fitness is negative) "
+                    "to the highest fitness the fitness function can give (`summary.json`'s "
+                    "`fitness_max`: 510)"),
+            std::string::npos);
+
+  // A format 1 folder records no fitness_max: the band is drawn as computed, and the caption
+  // says so.
+  FakeStudy old;
+  write_fake_study(tmp.path() / "old", old);
+  write_report(tmp.path() / "old", tmp.path() / "rep1", quiet());
+  const std::string md1 = read_text(tmp.path() / "rep1" / "report.md");
+  EXPECT_NE(md1.find("The band of every condition is not clipped"), std::string::npos);
+  EXPECT_EQ(md1.find("clipped to the feasible range"), std::string::npos);
 }

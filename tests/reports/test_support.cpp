@@ -85,7 +85,7 @@ void write_fake_study(const fs::path& dir, const FakeStudy& study) {
                {"world.width", "100"}};
   for (const auto& [key, value] : study.config) base[key] = value;
   Json m;
-  m["format"] = "mightysim-results/1";
+  m["format"] = study.fitness_max ? "mightysim-results/2" : "mightysim-results/1";
   m["program_version"] = "0.1.0";
   m["study"] = {{"name", "fake"}, {"runs", study.runs}, {"seed", study.seed}};
   m["base_config"] = base;
@@ -126,6 +126,14 @@ void write_fake_study(const fs::path& dir, const FakeStudy& study) {
                 {"charge", 100.0},       {"cells", static_cast<int>(f - 100)},
                 {"coverage_bonus", 0},   {"charge_bonus", 100},
                 {"steps_coverage", 100}, {"steps_charge", 1}};
+      if (study.fitness_max) {
+        Json replayed = s;
+        replayed.erase("seed");
+        replayed.erase("generations");
+        s["fitness_max"] = *study.fitness_max;
+        s["replayed"] = replayed;
+        write_text(t / "best_cells.tsv", "step\tphase\tcolumn\trow\n");
+      }
       write_text(t / "summary.json", s.dump(2) + "\n");
       wall[fmt::format("{}/run{}", study.conditions[c], k)] = 0.5;
     }

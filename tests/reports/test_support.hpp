@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -33,6 +34,9 @@ struct FakeStudy {
   double drift = 0;
   int improve_until = -1;  // the last generation whose gbest may improve; -1: every one
   std::map<std::string, std::string> config;  // keys added to (or replacing) the base config
+  // Set: a results folder of format 2, each summary.json with this fitness_max and a replay
+  // equal to the recorded result, and a best_cells.tsv without cells. Unset: format 1.
+  std::optional<double> fitness_max;
 };
 void write_fake_study(const fs::path& dir, const FakeStudy& study);
 

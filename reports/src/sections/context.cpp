@@ -1,13 +1,10 @@
 #include <fmt/core.h>
-#include <unistd.h>
-
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 #include <set>
 #include <system_error>
 
-#include "mightysim/core/fault.hpp"
+#include "mightysim/core/io.hpp"
 #include "mightysim/core/text.hpp"
 #include "mightysim/stats/descriptive.hpp"
 #include "mightysim/stats/two_sample.hpp"
@@ -22,25 +19,10 @@ OutputFolder::OutputFolder(fs::path dir, ReportOutcome& outcome)
     : dir_(std::move(dir)), outcome_(outcome) {}
 
 void OutputFolder::write(const std::string& name, const std::string& content) {
-  const fs::path path = dir_ / name;
-  // NAME.tmp.PID, as every file of the results folder: two processes finishing one study at
-  // once (both write the same report) must not share a temporary file.
-  const fs::path tmp = dir_ / fmt::format("{}.tmp.{}", name, ::getpid());
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    out << content;
-    out.flush();
-    if (!out) throw std::runtime_error(fmt::format("{}: cannot be written", tmp.string()));
-  }
-  fault::reach("report.tmp");
-  std::error_code ec;
-  fs::rename(tmp, path, ec);
-  if (ec) {
-    const std::string reason = ec.message();
-    fs::remove(tmp, ec);
-    throw std::runtime_error(fmt::format("{}: cannot be written: {}", path.string(), reason));
-  }
-  fault::reach("report.renamed");
+  // Core's one atomic writer (NAME.tmp.PID, fsync, rename): two processes finishing one study at
+  // once (both write the same report) do not share a temporary file; fault points report.tmp and
+  // report.renamed.
+  write_file_atomically(dir_ / name, content, "report");
   outcome_.files.push_back(name);
 }
 
@@ -163,6 +145,28 @@ bool Context::conditions_are_the_papers() const {
   return !c.empty() && std::all_of(c.begin(), c.end(), [](const results::ConditionResults& x) {
     return paper_architecture(x.condition.name) != nullptr;
   });
+}
+
+bool Context::carried_state() const {
+  for (const auto& c : results.conditions) {
+    const auto& config = c.condition.config;
+    const auto state = config.find("fitness.state"), buffer = config.find("network.buffer");
+    if ((state != config.end() && state->second == "carried") ||
+        (buffer != config.end() && buffer->second == "persistent"))
+      return true;
+  }
+  return false;
+}
+
+bool Context::has_replay() const {
+  return results.manifest.format_version() >= 2;
+}
+
+std::optional<double> Context::fitness_max(std::size_t i) const {
+  std::optional<double> out;
+  for (const auto& t : results.conditions.at(i).trials)
+    if (t.fitness_max) out = std::max(out.value_or(*t.fitness_max), *t.fitness_max);
+  return out;
 }
 
 std::string Context::profile_sentence() const {

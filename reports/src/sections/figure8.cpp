@@ -41,7 +41,16 @@ plot::LineChart write_chart(const Context& ctx) {
                           markup::csv_number(defined(cu.low[g])),
                           markup::csv_number(defined(cu.high[g])), fmt::format("{}", cu.n[g])});
     }
-    if (band) s.low = cu.low, s.high = cu.high;
+    if (band) {
+      s.low = cu.low, s.high = cu.high;
+      // Drawn inside the feasible range: no fitness is below 0 (every function's components
+      // are >= 0, docs/fitness.md) or above the function's fitness_max. curves.csv keeps the
+      // band itself.
+      if (const auto top = ctx.fitness_max(i)) {
+        for (double& v : s.low) v = std::clamp(v, 0.0, *top);
+        for (double& v : s.high) v = std::clamp(v, 0.0, *top);
+      }
+    }
     chart.series.push_back(std::move(s));
   }
   ctx.files.write("figure8_average_fitness.svg", plot::line_chart_svg(chart));
@@ -79,6 +88,37 @@ void write_early_panel(const Context& ctx, const plot::LineChart& chart, std::st
       "first 10 % of the generations, or until every curve has made 95 % of its total "
       "improvement, whichever is later), where the curves leave the plateau.\n\n",
       early_end);
+}
+
+// How the band was clipped, for the caption.
+std::string clip_sentence(const Context& ctx) {
+  std::vector<std::string> tops, missing;
+  std::optional<double> common;
+  bool same = true;
+  for (std::size_t i : ctx.with_data) {
+    const auto top = ctx.fitness_max(i);
+    if (!top) {
+      missing.push_back(markup::escape(ctx.condition_name(i)));
+      continue;
+    }
+    if (common && *common != *top) same = false;
+    common = common.value_or(*top);
+    tops.push_back(
+        fmt::format("{} {}", markup::escape(ctx.condition_name(i)), markup::fitness(*top)));
+  }
+  std::string out;
+  if (!tops.empty())
+    out = fmt::format(
+        " The band is clipped to the feasible range, from 0 (no fitness is negative) to the "
+        "highest fitness the fitness function can give (`summary.json`'s `fitness_max`: {}); "
+        "`curves.csv` keeps the band unclipped.",
+        same ? markup::fitness(*common) : markup::join(tops, ", ", ", "));
+  if (!missing.empty())
+    out +=
+        fmt::format(" The band of {} is not clipped: no trial of it records a `fitness_max`.",
+                    missing.size() == ctx.with_data.size() ? std::string("every condition")
+                                                           : markup::join(missing, ", ", " and "));
+  return out;
 }
 
 // The paper's Tables 2-4 give each average curve's mean: ours beside them.
@@ -122,9 +162,9 @@ class Figure8 final : public Section {
     md += fmt::format(
         "*Figure 8.* The mean over the runs of the all-time best (gbest) fitness at each "
         "generation, per condition, "
-        "with the 95% confidence band of the mean (mean ± t(0.975, n-1) · sd / sqrt(n)){}. Data: "
-        "`curves.csv`.\n\n",
-        ctx.min_runs < 2 ? "; a condition with a single run has no band" : "");
+        "with the 95% confidence band of the mean (mean ± t(0.975, n-1) · sd / sqrt(n)){}.{} "
+        "Data: `curves.csv`.\n\n",
+        ctx.min_runs < 2 ? "; a condition with a single run has no band" : "", clip_sentence(ctx));
     write_paper_means(ctx, md);
   }
 };

@@ -10,4 +10,5 @@
   SECTION(run_level)                       \
   SECTION(main_effects)                    \
   SECTION(figure7)                         \
-  SECTION(convergence)
+  SECTION(convergence)                     \
+  SECTION(replay)

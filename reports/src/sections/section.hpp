@@ -74,6 +74,15 @@ struct Context {
   const std::string& factor_level(std::size_t i, std::size_t f) const;
   // True when every condition carries the name of one of the paper's architectures.
   bool conditions_are_the_papers() const;
+  // Whether an evaluation's result can depend on the evaluations before it: some condition has
+  // `fitness.state = carried` or `network.buffer = persistent` (the listing's profile). Then the
+  // recorded result and the clean replay (summary.json's `replayed`) may differ.
+  bool carried_state() const;
+  // Whether the folder records the clean replay (results format 2: replayed, best_cells.tsv).
+  bool has_replay() const;
+  // The highest fitness condition i's function can give (summary.json's fitness_max, the
+  // largest over its complete trials); none without one.
+  std::optional<double> fitness_max(std::size_t i) const;
   // Which of the two rules that decide the paper's numbers the study used (Markdown).
   std::string profile_sentence() const;
   // Table 1's row of condition i, as report.md and viewer.html print it.

@@ -64,20 +64,28 @@ struct LineChart {
 std::string line_chart_svg(const LineChart& chart);
 
 struct WorldPanel {
-  std::string title;     // first line (bold)
-  std::string subtitle;  // second line
+  std::string title;      // first line (bold)
+  std::string subtitle;   // second line
+  std::string condition;  // the panel's data-condition
+  int run = -1;           // its data-run; -1: no trial (the attribute is left out)
   results::World world;
   std::vector<results::PathPoint> path;  // empty: the panel says "no complete trial"
+  // The cells the simulator marked (best_cells.tsv), each drawn once however often it occurs;
+  // the plot never derives cells from the path.
+  std::vector<results::CellMark> cells;
 };
 
 struct WorldFigure {
   std::string title;
   std::vector<WorldPanel> panels;
   double panel_width = 300;  // pixels for the world's width
+  std::size_t columns = 3;   // panels per row
 };
 
-// One panel per entry: coverage grid (cells the path passes shaded), obstacles, charger, start
-// pose, the coverage phase of the path solid and the charge phase dashed in another colour.
+// One `<g class="panel" data-condition=".." data-run="..">` per entry: the coverage grid with
+// each marked cell a `<rect class="cell">` inside its panel, obstacles, charger, start pose, the
+// coverage phase of the path solid and the charge phase dashed in another colour, x and y axis
+// titles.
 std::string world_figure_svg(const WorldFigure& figure);
 
 }  // namespace mightysim::reports::plot

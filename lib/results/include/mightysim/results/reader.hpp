@@ -20,6 +20,7 @@
 namespace mightysim::results {
 
 // The simulator's own types: the figures draw what it recorded.
+using mightysim::CellMark;
 using mightysim::PathPoint;
 using mightysim::Phase;
 using mightysim::Rect;
