@@ -15,6 +15,9 @@ constexpr double kTickFont = 12;
 constexpr double kLabelFont = 14;
 constexpr double kTitleFont = 16;
 constexpr double kLegendFont = 13;
+// A marked cell: translucent, so that a cell inside the charger or under an obstacle shows.
+constexpr const char* kCellFill = "#0072B2";
+constexpr double kCellOpacity = 0.3;
 
 // Pixel coordinates: three decimals are far below a pixel and keep files deterministic.
 std::string px(double v) {
@@ -410,6 +413,20 @@ std::string world_figure_svg(const WorldFigure& fig) {
     out += fmt::format("<rect x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\" fill=\"#ffffff\"/>\n",
                        px(ox), px(oy), px(pw), px(wh));
     out += fmt::format("<g clip-path=\"url(#world{})\">\n", p);
+    const auto rect = [&](const results::Rect& r, const char* cls, const char* fill,
+                          const char* stroke) {
+      const double x0 = std::max(r.x0, 0.0), x1 = std::min(r.x1, w.width);
+      const double y0 = std::max(r.y0, 0.0), y1 = std::min(r.y1, w.height);
+      if (!(x1 > x0 && y1 > y0)) return;
+      out += fmt::format(
+          "<rect class=\"{}\" x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\" fill=\"{}\" "
+          "stroke=\"{}\" stroke-width=\"1\"/>\n",
+          cls, px(X(x0)), px(Y(y1)), px((x1 - x0) * s), px((y1 - y0) * s), fill, stroke);
+    };
+    // The charger and the obstacles under the cells: a cell marked inside the charger, or under
+    // an obstacle (the listing marks the point before the clamp), stays visible.
+    rect(w.charger, "charger", "#ffd94a", "#8a6d00");
+    for (const auto& o : w.obstacles) rect(o, "obstacle", "#6e6e6e", "#000000");
     // The marked cells, each once, in the order first marked.
     const int ncols = static_cast<int>(std::ceil(w.width / w.cell - 1e-9));
     const int nrows = static_cast<int>(std::ceil(w.height / w.cell - 1e-9));
@@ -422,9 +439,9 @@ std::string world_figure_svg(const WorldFigure& fig) {
         seen = 1;
         out += fmt::format(
             "<rect class=\"cell\" x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\" "
-            "fill=\"#cfe3f3\"/>\n",
+            "fill=\"{}\" fill-opacity=\"{}\"/>\n",
             px(X(cell.column * w.cell)), px(Y((cell.row + 1) * w.cell)), px(w.cell * s),
-            px(w.cell * s));
+            px(w.cell * s), kCellFill, kCellOpacity);
       }
       if (w.cell * s >= 3) {  // a grid finer than 3 px is only grey
         std::string d;
@@ -438,18 +455,6 @@ std::string world_figure_svg(const WorldFigure& fig) {
             d);
       }
     }
-    const auto rect = [&](const results::Rect& r, const char* cls, const char* fill,
-                          const char* stroke) {
-      const double x0 = std::max(r.x0, 0.0), x1 = std::min(r.x1, w.width);
-      const double y0 = std::max(r.y0, 0.0), y1 = std::min(r.y1, w.height);
-      if (!(x1 > x0 && y1 > y0)) return;
-      out += fmt::format(
-          "<rect class=\"{}\" x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\" fill=\"{}\" "
-          "stroke=\"{}\" stroke-width=\"1\"/>\n",
-          cls, px(X(x0)), px(Y(y1)), px((x1 - x0) * s), px((y1 - y0) * s), fill, stroke);
-    };
-    rect(w.charger, "charger", "#ffd94a", "#8a6d00");
-    for (const auto& o : w.obstacles) rect(o, "obstacle", "#6e6e6e", "#000000");
     // The path: coverage phase solid, the charge phase dashed from where the coverage ended.
     std::string cov = fmt::format("{},{}", px(X(w.start_x)), px(Y(w.start_y)));
     std::string chg;
@@ -530,11 +535,13 @@ std::string world_figure_svg(const WorldFigure& fig) {
     for (const Item* it : row) {
       const std::string& kd = it->kind;
       if (kd == "obstacle" || kd == "charger" || kd == "cell") {
-        const char* fill = kd == "obstacle" ? "#6e6e6e" : kd == "charger" ? "#ffd94a" : "#cfe3f3";
+        const char* fill = kd == "obstacle" ? "#6e6e6e" : kd == "charger" ? "#ffd94a" : kCellFill;
         const char* stroke = kd == "obstacle" ? "#000000" : kd == "charger" ? "#8a6d00" : "#c8c8c8";
         out += fmt::format(
-            "<rect x=\"{}\" y=\"{}\" width=\"30\" height=\"14\" fill=\"{}\" stroke=\"{}\"/>\n",
-            px(lx), px(ly - 7), fill, stroke);
+            "<rect x=\"{}\" y=\"{}\" width=\"30\" height=\"14\" fill=\"{}\"{} stroke=\"{}\"/>\n",
+            px(lx), px(ly - 7), fill,
+            kd == "cell" ? fmt::format(" fill-opacity=\"{}\"", kCellOpacity) : std::string(),
+            stroke);
       } else if (kd == "coverage" || kd == "charge") {
         out += fmt::format(
             "<line x1=\"{}\" y1=\"{}\" x2=\"{}\" y2=\"{}\" stroke=\"{}\" stroke-width=\"{}\"{}/>\n",

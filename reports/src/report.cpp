@@ -100,6 +100,8 @@ ReportOutcome write_report(const fs::path& results_dir, const fs::path& out_dir,
     md += fmt::format("## {}. {}\n\n", i + 1, all[i]->title(ctx));
     all[i]->render(ctx, md);
   }
+  while (md.size() >= 2 && md.compare(md.size() - 2, 2, "\n\n") == 0)
+    md.pop_back();  // one at the end
   files.write("report.md", md);
   return outcome;
 }

@@ -611,10 +611,15 @@ TEST(ReportShards, ShardedAndUnshardedStudiesDifferOnlyInProvenance) {
 
 // ---- the fixed folder (golden) ----------------------------------------------------------------
 
-TEST(ReportGolden, FixedResultsFolderGivesTheCheckedReport) {
+// Two fixed folders: results-small (results format 1, the text's profile) and results-format2
+// (format 2, a real tiny study under the listing's carried state: recorded and replayed differ).
+class ReportGolden : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(ReportGolden, FixedResultsFolderGivesTheCheckedReport) {
   TempDir tmp;
-  write_report(kSmall, tmp.path(), quiet());
-  const fs::path expected = kSmall / "expected-report";
+  const fs::path folder = fs::path(MIGHTYSIM_TEST_DATA) / GetParam();
+  write_report(folder, tmp.path(), quiet());
+  const fs::path expected = folder / "expected-report";
   std::set<std::string> golden;
   for (const auto& e : fs::directory_iterator(expected)) {
     const std::string name = e.path().filename().string();
@@ -626,10 +631,24 @@ TEST(ReportGolden, FixedResultsFolderGivesTheCheckedReport) {
     EXPECT_TRUE(diff.empty()) << name << ": " << diff;
   }
   EXPECT_GE(golden.size(), 13u);
-  check_against_stats(kSmall, tmp.path());
+  check_against_stats(folder, tmp.path());
   check_figure8_against_csv(tmp.path());
   check_rendering(tmp.path());
+  if (fs::exists(folder / "trials" / "ff" / "run0" / "best_cells.tsv")) {
+    EXPECT_TRUE(golden.count("replay.csv"));
+    check_replay_csv(folder, tmp.path());
+    check_figure7_cells(folder, tmp.path());
+  } else {
+    EXPECT_FALSE(fs::exists(tmp.path() / "replay.csv"));  // format 1: no replay recorded
+  }
 }
+
+INSTANTIATE_TEST_SUITE_P(Reports, ReportGolden,
+                         ::testing::Values("results-small", "results-format2"),
+                         [](const auto& info) {
+                           return info.param == "results-small" ? std::string("Format1")
+                                                                : std::string("Format2");
+                         });
 
 // ---- generality: 2, 3 and 4 conditions, 1 run -------------------------------------------------
 

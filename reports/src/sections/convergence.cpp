@@ -68,7 +68,7 @@ class Convergence final : public Section {
           "A condition whose mean curve did not improve (improvement 0) has no convergence "
           "generation (—).\n\n";
     ctx.files.write("convergence.csv", csv);
-    md += "File: `convergence.csv`.\n";
+    md += "File: `convergence.csv`.\n\n";
   }
 };
 

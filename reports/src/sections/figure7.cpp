@@ -107,13 +107,13 @@ class Figure7 final : public Section {
         "pose (circle, with its heading), and the best trial's (highest recorded final fitness) "
         "best weights replayed from a clean state at the end of the trial: its path "
         "(`best_path.tsv`) solid blue during the coverage phase, dashed orange during the "
-        "return-to-charger phase, ending at the black square, and shaded the cells the "
-        "simulator marked during that replay (`best_cells.tsv`, not rebuilt from the path), as "
-        "many as the panel's cell count (`summary.json`'s `replayed.cells`).";
-    if (!ctx.has_replay())
-      md +=
-          " This folder (results format 1) does not record the marked cells, so none are "
-          "shaded.";
+        "return-to-charger phase, ending at the black square";
+    md += ctx.has_replay()
+              ? ", and shaded the cells the simulator marked during that replay "
+                "(`best_cells.tsv`, not rebuilt from the path), as many as the panel's cell "
+                "count (`summary.json`'s `replayed.cells`)."
+              : ". This folder (results format 1) does not record the cells the simulator "
+                "marked, so none are shaded.";
     if (ctx.carried_state() && !recorded_and_replayed.empty())
       md += fmt::format(
           " Under this study's carried-state profile the recorded fitness depended on the "

@@ -44,7 +44,7 @@ class Replay final : public Section {
               "agree exactly.");
     markup::Table t = markup::Table::numeric({"Condition", "Runs", "Mean recorded", "Mean replayed",
                                               "Mean difference", "Runs changed by > 1 %",
-                                              "Largest |difference|"});
+                                              "Largest absolute difference"});
     markup::Csv csv{{"condition", "run", "recorded_fitness", "replayed_fitness", "difference"}, {}};
     std::size_t all_runs = 0, all_changed = 0;
     for (std::size_t i : ctx.with_data) {
