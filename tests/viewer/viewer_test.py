@@ -58,6 +58,13 @@ def covering_indices(v, cell, count):
     return [i for i in range(guess - 1, guess + 2) if 0 <= i < count and i * cell <= v <= (i + 1) * cell]
 
 
+def marked_cells(best_cells_tsv):
+    """The distinct (column, row) cells of a best_cells.tsv (header step, phase, column, row)."""
+    with open(best_cells_tsv) as f:
+        rows = [line.rstrip("\n").split("\t") for line in f][1:]
+    return len({(r[2], r[3]) for r in rows})
+
+
 def distinct_cells(points, world):
     """The cells the coverage-phase points mark (docs/model.md, "Coverage"): every cell whose
     closed square contains the point, so a point on a grid line marks both sides."""
@@ -278,17 +285,22 @@ def main():
         check(remote not in text.replace("http://www.w3.org/2000/svg", ""), f"viewer.html refers to {remote}")
 
     manifest = json.load(open(os.path.join(results, "manifest.json")))
-    trials = {}  # (condition, run) -> (points, summary)
+    trials = {}  # (condition, run) -> (points, summary, cells of best_cells.tsv)
     for t in manifest["trials"]:
         d = os.path.join(results, "trials", t["condition"], f"run{t['run']}")
         trials[(t["condition"], t["run"])] = (read_path(os.path.join(d, "best_path.tsv")),
-                                              json.load(open(os.path.join(d, "summary.json"))))
+                                              json.load(open(os.path.join(d, "summary.json"))),
+                                              marked_cells(os.path.join(d, "best_cells.tsv")))
     worlds = {c["name"]: world_of(c["config"]) for c in manifest["conditions"]}
     names = [c["name"] for c in manifest["conditions"]]
 
     def expect_final_state(state, condition, run, where):
-        points, summary = trials[(condition, run)]
+        points, summary, marked = trials[(condition, run)]
         expected_cells = distinct_cells(points, worlds[condition])
+        # The page shades the cells of best_cells.tsv (the simulator's); under the default
+        # profile they are the path's cells by the test's own rule.
+        check(int(state["data-cells"]) == marked,
+              f"{where}: {state['data-cells']} cells covered, best_cells.tsv lists {marked}")
         check(state["data-step"] == state["data-steps"] == str(len(points)),
               f"{where}: step {state['data-step']} of {state['data-steps']}, the path has {len(points)} moves")
         check((float(state["data-x"]), float(state["data-y"])) == points[-1][:2],
