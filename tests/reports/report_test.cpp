@@ -1030,3 +1030,25 @@ TEST(ReportFigure8, BandIsClippedToTheFeasibleRange) {
   EXPECT_NE(md1.find("The band of every condition is not clipped"), std::string::npos);
   EXPECT_EQ(md1.find("clipped to the feasible range"), std::string::npos);
 }
+
+// figure7_all_runs.svg draws at most the first 30 complete runs of a condition, and the section
+// says so.
+TEST(ReportFigure7, AllRunsDrawsTheFirst30RunsOfALargerStudy) {
+  TempDir tmp;
+  FakeStudy f;
+  f.runs = 31;
+  f.generations = 3;
+  f.fitness_max = 10400;
+  write_fake_study(tmp.path() / "res", f);
+  write_report(tmp.path() / "res", tmp.path() / "rep", quiet());
+  const auto panels = drawn_panels(read_text(tmp.path() / "rep" / "figure7_all_runs.svg"));
+  ASSERT_EQ(panels.size(), 60u);
+  for (std::size_t i = 0; i < panels.size(); ++i) {
+    EXPECT_EQ(panels[i].condition, i < 30 ? "ff" : "td1");
+    EXPECT_EQ(panels[i].run, static_cast<int>(i % 30));
+  }
+  const std::string md = read_text(tmp.path() / "rep" / "report.md");
+  EXPECT_NE(md.find("of a condition with more than 30 complete runs only the first 30 (in run "
+                    "order) are drawn"),
+            std::string::npos);
+}
