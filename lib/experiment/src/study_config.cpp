@@ -55,6 +55,34 @@ std::vector<int> study_key_lines(const std::string& path, std::string_view key) 
   return lines;
 }
 
+// Why a condition or sweep cannot name `key`, which is no config key.
+std::string unknown_key_reason(const std::string& key) {
+  const std::string hint = key.rfind("study.", 0) == 0
+                               ? " (study.* keys cannot vary between conditions)"
+                               : " (see mightysim study --help)";
+  return fmt::format("unknown key '{}'{}", key, hint);
+}
+
+// Each value of the repeatable [study] key `key` (study.condition, study.sweep) with where it
+// came from: FILE:LINE when the config file gave it, else the command line.
+std::vector<std::pair<std::string, std::string>> study_values_with_sources(
+    const OptionValues& given, const OptionSources& sources, const std::string& key) {
+  std::vector<std::pair<std::string, std::string>> out;
+  const auto found = given.find(key);
+  if (found == given.end()) return out;
+  const std::vector<std::string>& values = found->second;
+  const bool from_file = !sources.from_command_line.count(key) && !sources.config_path.empty();
+  const std::vector<int> lines =
+      from_file ? study_key_lines(sources.config_path, std::string_view(key).substr(6))
+                : std::vector<int>{};
+  for (std::size_t i = 0; i < values.size(); ++i) {
+    std::string where = from_file ? sources.config_path : "command line";
+    if (from_file && i < lines.size()) where += fmt::format(":{}", lines[i]);
+    out.emplace_back(values[i], std::move(where));
+  }
+  return out;
+}
+
 }  // namespace
 
 const std::vector<StudyParameter>& study_parameters() {
@@ -118,12 +146,7 @@ ConditionSpec parse_condition(const std::string& text, const std::string& source
     const std::string key(trim(std::string_view(item).substr(0, eq)));
     const std::string value(trim(std::string_view(item).substr(eq + 1)));
     const Parameter* p = find_parameter(key);
-    if (!p) {
-      const std::string hint = key.rfind("study.", 0) == 0
-                                   ? " (study.* keys cannot vary between conditions)"
-                                   : " (see mightysim study --help)";
-      throw fail(fmt::format("unknown key '{}'{}", key, hint));
-    }
+    if (!p) throw fail(unknown_key_reason(key));
     if (value.empty()) throw fail(fmt::format("'{}' has no value", key));
     if (p->repeatable) {
       for (const auto& v : split(value, ';')) {
@@ -159,12 +182,7 @@ SweepSpec parse_sweep(const std::string& text, const std::string& source) {
     const std::string key(trim(raw));
     if (key.empty()) throw fail("an empty key between '+'");
     const Parameter* p = find_parameter(key);
-    if (!p) {
-      const std::string hint = key.rfind("study.", 0) == 0
-                                   ? " (study.* keys cannot vary between conditions)"
-                                   : " (see mightysim study --help)";
-      throw fail(fmt::format("unknown key '{}'{}", key, hint));
-    }
+    if (!p) throw fail(unknown_key_reason(key));
     if (p->repeatable)
       throw fail(
           fmt::format("'{}' is repeatable and cannot be swept; list conditions instead", key));
@@ -307,30 +325,10 @@ StudySettings build_study_settings(const OptionValues& given, const OptionSource
     }
     throw;
   }
-  if (const auto found = given.find("study.condition"); found != given.end()) {
-    const std::vector<std::string>& values = found->second;
-    const bool from_file =
-        !sources.from_command_line.count("study.condition") && !sources.config_path.empty();
-    const std::vector<int> lines =
-        from_file ? study_key_lines(sources.config_path, "condition") : std::vector<int>{};
-    for (std::size_t i = 0; i < values.size(); ++i) {
-      std::string where = from_file ? sources.config_path : "command line";
-      if (from_file && i < lines.size()) where += fmt::format(":{}", lines[i]);
-      s.conditions.push_back(parse_condition(values[i], where));
-    }
-  }
-  if (const auto found = given.find("study.sweep"); found != given.end()) {
-    const std::vector<std::string>& values = found->second;
-    const bool from_file =
-        !sources.from_command_line.count("study.sweep") && !sources.config_path.empty();
-    const std::vector<int> lines =
-        from_file ? study_key_lines(sources.config_path, "sweep") : std::vector<int>{};
-    for (std::size_t i = 0; i < values.size(); ++i) {
-      std::string where = from_file ? sources.config_path : "command line";
-      if (from_file && i < lines.size()) where += fmt::format(":{}", lines[i]);
-      s.sweeps.push_back(parse_sweep(values[i], where));
-    }
-  }
+  for (const auto& [text, where] : study_values_with_sources(given, sources, "study.condition"))
+    s.conditions.push_back(parse_condition(text, where));
+  for (const auto& [text, where] : study_values_with_sources(given, sources, "study.sweep"))
+    s.sweeps.push_back(parse_sweep(text, where));
   return s;
 }
 

@@ -56,6 +56,35 @@ struct Clauses {
   std::vector<std::string> differ, same, untestable, mw_disagree;
 };
 
+// Whether the Mann-Whitney U test agrees with Welch's decision on every pair; the pairs where
+// it does not are named, up to `named` of them.
+std::string mann_whitney_sentence(const Clauses& c, std::size_t pairs, std::size_t named) {
+  if (c.mw_disagree.empty())
+    return pairs ? "The Mann-Whitney U test (Holm-adjusted) reaches the same decision on every "
+                   "pair. "
+                 : "";
+  if (c.mw_disagree.size() <= named)
+    return fmt::format(
+        "The Mann-Whitney U test disagrees at alpha on {}; treat those pairs as uncertain. ",
+        join(c.mw_disagree, "; ", "; and "));
+  const std::vector<std::string> first(c.mw_disagree.begin(), c.mw_disagree.begin() + named);
+  return fmt::format(
+      "The Mann-Whitney U test disagrees at alpha on {} of the {} pairs (the first: {}); treat "
+      "those pairs as uncertain (`run_level_pairs.csv` has every pair). ",
+      c.mw_disagree.size(), pairs, join(first, "; ", "; and "));
+}
+
+// The verdicts' last sentence: what Kruskal-Wallis finds across all conditions.
+std::string kruskal_wallis_sentence(const Context& ctx, const st::GroupsResult& g,
+                                    std::size_t conditions) {
+  const auto& kw = g.kruskal_wallis;
+  if (!kw.p) return "";
+  return fmt::format(
+      "Across all {} conditions the Kruskal-Wallis test {} (p = {}).", conditions,
+      *kw.p < ctx.alpha ? "finds a significant difference" : "finds no significant difference",
+      significant(kw.p, 3));
+}
+
 // The verdict: every clause comes from the numbers of the table.
 std::string verdict(const Context& ctx, const st::GroupsResult& g,
                     const std::vector<std::string>& names, const Clauses& c) {
@@ -78,18 +107,8 @@ std::string verdict(const Context& ctx, const st::GroupsResult& g,
     if (!c.untestable.empty())
       v += fmt::format("Not testable: {}. ", join(c.untestable, "; ", "; and "));
   }
-  if (!c.mw_disagree.empty())
-    v += fmt::format(
-        "The Mann-Whitney U test disagrees at alpha on {}; treat those pairs as uncertain. ",
-        join(c.mw_disagree, "; ", "; and "));
-  else if (!g.pairs.empty())
-    v += "The Mann-Whitney U test (Holm-adjusted) reaches the same decision on every pair. ";
-  const auto& kw = g.kruskal_wallis;
-  if (kw.p)
-    v += fmt::format(
-        "Across all {} conditions the Kruskal-Wallis test {} (p = {}).", names.size(),
-        *kw.p < ctx.alpha ? "finds a significant difference" : "finds no significant difference",
-        significant(kw.p, 3));
+  v += mann_whitney_sentence(c, g.pairs.size(), c.mw_disagree.size());
+  v += kruskal_wallis_sentence(ctx, g, names.size());
   return v;
 }
 
@@ -154,7 +173,7 @@ std::string pair_matrix(const Context& ctx, const st::GroupsResult& g,
 
 // The verdict of a study with many pairs: how many differ, and the largest effects.
 std::string many_pairs_verdict(const Context& ctx, const st::GroupsResult& g,
-                               const std::vector<std::string>& names) {
+                               const std::vector<std::string>& names, const Clauses& c) {
   std::size_t differ = 0, untestable = 0;
   std::vector<const st::PairComparison*> significant_pairs;
   for (const auto& p : g.pairs) {
@@ -186,12 +205,8 @@ std::string many_pairs_verdict(const Context& ctx, const st::GroupsResult& g,
     v += fmt::format("; the largest effects: {}", join(largest, "; ", "; and "));
   }
   v += ". ";
-  const auto& kw = g.kruskal_wallis;
-  if (kw.p)
-    v += fmt::format(
-        "Across all {} conditions the Kruskal-Wallis test {} (p = {}).", names.size(),
-        *kw.p < ctx.alpha ? "finds a significant difference" : "finds no significant difference",
-        significant(kw.p, 3));
+  v += mann_whitney_sentence(c, g.pairs.size(), 3);
+  v += kruskal_wallis_sentence(ctx, g, names.size());
   return v;
 }
 
@@ -272,7 +287,8 @@ void write_comparison(const Context& ctx, markup::Csv& pcsv, markup::Csv& kcsv, 
       wa.df2 && std::isfinite(wa.df1) ? std::optional<double>(wa.df1) : std::nullopt;
   kcsv.rows.push_back({"welch_anova", markup::csv_number(wa.f), markup::csv_number(wa_df),
                        markup::csv_number(wa.p), join(names, " ", " ")});
-  md += (listed ? verdict(ctx, g, names, clauses) : many_pairs_verdict(ctx, g, names)) + "\n\n";
+  md += (listed ? verdict(ctx, g, names, clauses) : many_pairs_verdict(ctx, g, names, clauses)) +
+        "\n\n";
   md += detectable_effects_text(groups, g.pairs.size(), alpha);
   if (!g.notes.empty()) {
     md += "Notes from the statistics:\n\n";

@@ -17,6 +17,61 @@ std::string duration_text(double s) {
   return fmt::format("{:.2f} h ({:.0f} s)", s / 3600, s);
 }
 
+// The canonical value of `key` in each condition that records it.
+std::vector<std::string> values_of(const Context& ctx, const std::string& key) {
+  std::vector<std::string> out;
+  for (const auto& c : ctx.results.conditions)
+    if (const auto it = c.condition.config.find(key); it != c.condition.config.end())
+      out.push_back(it->second);
+  return out;
+}
+
+bool some_value_is(const std::vector<std::string>& values, std::initializer_list<const char*> of) {
+  return std::any_of(values.begin(), values.end(), [&](const std::string& v) {
+    return std::find(of.begin(), of.end(), v) != of.end();
+  });
+}
+
+// The PSO line: the update rule, neighbourhood, coefficients and box (docs/pso.md); the
+// neighbours, w_end and bound only where some condition uses them.
+std::string pso_parameters(const Context& ctx) {
+  const auto value = [&](const std::string& key) { return ctx.value_across(key); };
+  const std::vector<std::string> variants = values_of(ctx, "pso.variant");
+  const bool recorded = !variants.empty();
+  std::vector<std::string> parts;
+  if (recorded) {
+    parts.push_back("variant = " + value("pso.variant"));
+    parts.push_back("topology = " + value("pso.topology"));
+    if (some_value_is(values_of(ctx, "pso.topology"), {"ring", "random"}))
+      parts.push_back("neighbours = " + value("pso.neighbours"));
+  }
+  const bool all_inertia = std::all_of(variants.begin(), variants.end(),
+                                       [](const std::string& v) { return v == "inertia"; });
+  parts.push_back(fmt::format("w{} = {}", all_inertia ? "" : " (inertia only)", value("pso.w")));
+  // pso.w_end left unset is canonically pso.w: a schedule is a condition where they differ.
+  const bool schedule =
+      std::any_of(ctx.results.conditions.begin(), ctx.results.conditions.end(), [](const auto& c) {
+        const auto& config = c.condition.config;
+        const auto w = config.find("pso.w"), w_end = config.find("pso.w_end");
+        return w != config.end() && w_end != config.end() && w->second != w_end->second;
+      });
+  if (schedule) parts.push_back("w_end = " + value("pso.w_end"));
+  parts.push_back(fmt::format("c1 = {}, c2 = {}, initial range = {}, vmax = {} (0 = off)",
+                              value("pso.c1"), value("pso.c2"), value("pso.init_range"),
+                              value("pso.vmax")));
+  if (recorded) {
+    parts.push_back("boundary = " + value("pso.boundary"));
+    if (some_value_is(values_of(ctx, "pso.boundary"), {"clamp", "reflect"}))
+      parts.push_back("bound = " + value("pso.bound"));
+  }
+  std::string text = markup::join(parts, ", ", ", ");
+  if (!recorded)
+    text +=
+        "; variant, topology and box not recorded (a folder written before version 0.2.0, whose "
+        "PSO is the paper's: the inertia rule, gbest, no box)";
+  return text;
+}
+
 // The one table of the study's settings, in report.md and in study.csv.
 void write_settings(const Context& ctx, std::string& md) {
   const auto& r = ctx.results;
@@ -39,9 +94,7 @@ void write_settings(const Context& ctx, std::string& md) {
   const std::string gens = value("pso.generations");
   both("Generations", fmt::format("{} (generation 0 is the initial swarm)", gens), gens);
   both("Particles", value("pso.particles"), value("pso.particles"));
-  const std::string pso = fmt::format(
-      "w = {}, c1 = {}, c2 = {}, initial range = {}, vmax = {} (0 = off)", value("pso.w"),
-      value("pso.c1"), value("pso.c2"), value("pso.init_range"), value("pso.vmax"));
+  const std::string pso = pso_parameters(ctx);
   both("PSO parameters", pso, pso);
   const std::string net = fmt::format("hidden = {}, delay = {}, bias = {}", value("network.hidden"),
                                       value("network.delay"), value("network.bias"));
