@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <map>
+#include <optional>
 #include <set>
 
 #include "mightysim/config/parameters.hpp"
@@ -53,6 +54,15 @@ std::vector<int> study_key_lines(const std::string& path, std::string_view key) 
       lines.push_back(number);
   }
   return lines;
+}
+
+// A condition or sweep line, `HEAD: REST`, split at its first ':' and trimmed; nullopt when
+// it has no ':'.
+std::optional<std::pair<std::string, std::string>> split_head(const std::string& text) {
+  const auto colon = text.find(':');
+  if (colon == std::string::npos) return std::nullopt;
+  return std::pair{std::string(trim(std::string_view(text).substr(0, colon))),
+                   std::string(trim(std::string_view(text).substr(colon + 1)))};
 }
 
 // Why a condition or sweep cannot name `key`, which is no config key.
@@ -128,14 +138,14 @@ ConditionSpec parse_condition(const std::string& text, const std::string& source
   const auto fail = [&](const std::string& reason) -> InputError {
     return InputError(fmt::format("{}: study.condition = '{}': {}", source, trim(text), reason));
   };
-  const auto colon = text.find(':');
-  if (colon == std::string::npos) throw fail("expected 'NAME: section.key=value, ...' (no ':')");
+  const auto parts = split_head(text);
+  if (!parts) throw fail("expected 'NAME: section.key=value, ...' (no ':')");
+  const auto& [name, rest] = *parts;
   ConditionSpec spec;
   spec.source = source;
-  spec.name = std::string(trim(std::string_view(text).substr(0, colon)));
+  spec.name = name;
   if (spec.name.empty()) throw fail("the condition has no name before ':'");
   check_name("condition name", spec.name, fmt::format("{}: study.condition", source));
-  const std::string rest(trim(std::string_view(text).substr(colon + 1)));
   if (rest.empty()) return spec;  // a condition equal to the base config
   for (const std::string_view raw_item : split(rest, ',')) {
     const std::string item(trim(raw_item));
@@ -172,11 +182,11 @@ SweepSpec parse_sweep(const std::string& text, const std::string& source) {
   const auto fail = [&](const std::string& reason) -> InputError {
     return InputError(fmt::format("{}: study.sweep = '{}': {}", source, trim(text), reason));
   };
-  const auto colon = text.find(':');
-  if (colon == std::string::npos) throw fail("expected 'KEY: v1, v2, ...' (no ':')");
+  const auto parts = split_head(text);
+  if (!parts) throw fail("expected 'KEY: v1, v2, ...' (no ':')");
+  const auto& [keys, rest] = *parts;
   SweepSpec sweep;
   sweep.source = source;
-  const std::string keys(trim(std::string_view(text).substr(0, colon)));
   if (keys.empty()) throw fail("no key before ':'");
   for (const std::string_view raw : split(keys, '+')) {
     const std::string key(trim(raw));
@@ -190,7 +200,6 @@ SweepSpec parse_sweep(const std::string& text, const std::string& source) {
       throw fail(fmt::format("'{}' is given twice", key));
     sweep.keys.push_back(key);
   }
-  const std::string rest(trim(std::string_view(text).substr(colon + 1)));
   if (rest.empty()) throw fail("no values after ':'");
   for (const std::string_view raw : split(rest, ',')) {
     const std::string value(trim(raw));
