@@ -206,7 +206,12 @@ SeriesStyle series_style(std::size_t i) {
       {"#56B4E9", "14 4", Marker::Circle},       {"#666666", "1 2", Marker::Square},
   };
   constexpr std::size_t n = sizeof(kStyles) / sizeof(kStyles[0]);
-  return kStyles[i % n];
+  // Beyond the first n, the colour cycles and the dash and marker shift by the cycle, so the
+  // first n * n series differ from each other in colour or dash (series i and i + n share the
+  // colour, never the dash).
+  const std::size_t cycle = i / n;
+  return {kStyles[i % n].colour, kStyles[(i + cycle) % n].dash,
+          kStyles[(i + 3 * cycle) % n].marker};
 }
 
 std::string line_chart_svg(const LineChart& chart) {
@@ -222,9 +227,14 @@ std::string line_chart_svg(const LineChart& chart) {
   if (!(xhi > xlo)) xhi = xlo + 1;
   nice_range(ylo, yhi, 6);
 
-  // Layout: y tick labels decide the left margin, the legend the right one.
+  // Layout: y tick labels decide the left margin, the legend the right one. Many series get
+  // a tighter legend, and the chart grows taller when even that would not fit beside the plot.
   const double top = 48, bottom_space = 64;
-  const double plot_h = chart.height - top - bottom_space;
+  const std::size_t k = chart.series.size();
+  const double legend_pitch = k > 12 ? 18 : 24;
+  const double legend_h = 10 + (static_cast<double>(k) + 1) * legend_pitch;
+  const double height = std::max(chart.height, top + legend_h + bottom_space);
+  const double plot_h = height - top - bottom_space;
   const Ticks yt = fitting_ticks(ylo, yhi, 8, plot_h / (yhi - ylo), kTickFont, false);
   double ylab_w = 0;
   for (double v : yt.values)
@@ -234,7 +244,9 @@ std::string line_chart_svg(const LineChart& chart) {
   for (const Series& s : chart.series)
     legend_w = std::max(legend_w, text_width(s.label, kLegendFont));
   legend_w += 20 + 40 + 10 + 16;
-  const double x0 = left, x1 = chart.width - legend_w, y0 = top, y1 = top + plot_h;
+  // Long labels widen the chart rather than squeeze the plot below half of it.
+  const double width = std::max(chart.width, left + legend_w + chart.width / 2);
+  const double x0 = left, x1 = width - legend_w, y0 = top, y1 = top + plot_h;
   const double plot_w = x1 - x0;
   const auto X = [&](double v) { return x0 + (v - xlo) / (xhi - xlo) * plot_w; };
   const auto Y = [&](double v) { return y1 - (v - ylo) / (yhi - ylo) * plot_h; };
@@ -242,7 +254,7 @@ std::string line_chart_svg(const LineChart& chart) {
       fitting_ticks(xlo, xhi, static_cast<int>(plot_w / 80), plot_w / (xhi - xlo), kTickFont, true);
 
   std::string out;
-  header(out, chart.width, chart.height);
+  header(out, width, height);
   text(out, (x0 + x1) / 2, 28, chart.title, kTitleFont, "middle", "font-weight=\"bold\"");
   // Grid and ticks.
   out += "<g class=\"grid\" stroke=\"#dddddd\" stroke-width=\"1\">\n";
@@ -267,7 +279,7 @@ std::string line_chart_svg(const LineChart& chart) {
         tick_label(v, xt.decimals), px(X(v)), px(y1), px(X(v)), px(y1 + 5));
     text(out, X(v), y1 + 8 + kTickFont, tick_label(v, xt.decimals), kTickFont, "middle");
   }
-  text(out, (x0 + x1) / 2, chart.height - 16, chart.x_label, kLabelFont, "middle");
+  text(out, (x0 + x1) / 2, height - 16, chart.x_label, kLabelFont, "middle");
   const double ly = (y0 + y1) / 2;
   text(out, 12 + kLabelFont, ly, chart.y_label, kLabelFont, "middle",
        fmt::format("transform=\"rotate(-90 {} {})\"", px(12 + kLabelFont), px(ly)));
@@ -287,7 +299,6 @@ std::string line_chart_svg(const LineChart& chart) {
         "stroke=\"none\"/>\n",
         xml_escape(s.label), pts, series_style(i).colour);
   }
-  const std::size_t k = chart.series.size();
   for (std::size_t i = 0; i < k; ++i) {
     const Series& s = chart.series[i];
     const SeriesStyle st = series_style(i);
@@ -332,7 +343,7 @@ std::string line_chart_svg(const LineChart& chart) {
         px(lx), px(lyy), px(lx + 40), px(lyy), st.colour, dash_attr(st.dash));
     marker(out, st.marker, lx + 20, lyy, 4.5, st.colour);
     text(out, lx + 50, lyy + kLegendFont * 0.35, chart.series[i].label, kLegendFont);
-    lyy += 24;
+    lyy += legend_pitch;
   }
   bool any_band = false;
   for (const Series& s : chart.series) any_band = any_band || !s.low.empty();

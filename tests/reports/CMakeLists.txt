@@ -5,7 +5,7 @@ add_executable(reports_tests
   markup_test.cpp
   plot_test.cpp
   report_test.cpp
-  run_level_matrix_test.cpp
+  many_conditions_test.cpp
   study_section_test.cpp
   test_support.cpp
   viewer_test.cpp

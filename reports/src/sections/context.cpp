@@ -143,7 +143,23 @@ std::string Context::value_across(const std::string& key) const {
   }
   if (distinct.size() <= 1) return distinct.empty() ? "?" : *distinct.begin();
   std::vector<std::string> parts;
-  for (const auto& [n, v] : values) parts.push_back(fmt::format("{} ({})", v, n));
+  if (values.size() <= kConditionsNamedPerValue) {
+    for (const auto& [n, v] : values) parts.push_back(fmt::format("{} ({})", v, n));
+    return markup::join(parts, ", ", ", ");
+  }
+  // Many conditions: each distinct value once, in order of first appearance, with its count.
+  std::vector<std::pair<std::string, std::size_t>> counted;
+  for (const auto& entry : values) {
+    const std::string& v = entry.second;
+    auto it =
+        std::find_if(counted.begin(), counted.end(), [&](const auto& c) { return c.first == v; });
+    if (it == counted.end())
+      counted.emplace_back(v, 1);
+    else
+      ++it->second;
+  }
+  for (const auto& [v, n] : counted)
+    parts.push_back(fmt::format("{} ({} condition{})", v, n, n == 1 ? "" : "s"));
   return markup::join(parts, ", ", ", ");
 }
 

@@ -114,6 +114,9 @@ std::string verdict(const Context& ctx, const st::GroupsResult& g,
 
 // Up to this many pairs (4 conditions) the report lists each pair; beyond it a matrix.
 constexpr std::size_t kListedPairs = 6;
+// Up to this many conditions the matrix stands in report.md; beyond it in kMatrixFile.
+constexpr std::size_t kMatrixInReport = 12;
+constexpr const char* kMatrixFile = "run_level_matrix.md";
 
 // The conditions numbered C1..Ck with their runs, and the k x k matrix of Holm-adjusted Welch
 // p-values with the row's A12 over the column's, for studies with many conditions.
@@ -121,6 +124,18 @@ std::string pair_matrix(const Context& ctx, const st::GroupsResult& g,
                         const std::vector<std::size_t>& indices,
                         const std::vector<std::vector<double>>& groups) {
   const std::size_t k = groups.size();
+  // Above kMatrixInReport conditions the matrix is too wide to read in report.md: the legend
+  // then says which conditions each differs from, and the matrix goes to its own file.
+  const bool in_report = k <= kMatrixInReport;
+  std::vector<std::vector<std::string>> above(k), below(k);
+  for (const auto& p : g.pairs)
+    if (p.p_welch_holm && *p.p_welch_holm < ctx.alpha) {
+      const bool first_higher = p.a12 >= 0.5;
+      const std::size_t hi = first_higher ? p.first : p.second,
+                        lo = first_higher ? p.second : p.first;
+      above[hi].push_back(fmt::format("C{}", lo + 1));
+      below[lo].push_back(fmt::format("C{}", hi + 1));
+    }
   const std::vector<std::string> factors = ctx.factor_names();
   markup::Table legend{{"#", "Condition"}, {false, false}, {}};
   for (const auto& f : factors) {
@@ -131,6 +146,11 @@ std::string pair_matrix(const Context& ctx, const st::GroupsResult& g,
     legend.header.push_back(h);
     legend.right.push_back(true);
   }
+  if (!in_report)
+    for (const char* h : {"Significantly above", "Significantly below"}) {
+      legend.header.push_back(h);
+      legend.right.push_back(false);
+    }
   for (std::size_t i = 0; i < k; ++i) {
     std::vector<std::string> row = {fmt::format("C{}", i + 1),
                                     escape(ctx.condition_name(indices[i]))};
@@ -139,6 +159,10 @@ std::string pair_matrix(const Context& ctx, const st::GroupsResult& g,
     row.push_back(fmt::format("{}", groups[i].size()));
     row.push_back(markup::three_decimals(st::mean(groups[i])));
     row.push_back(markup::three_decimals(std::sqrt(st::variance(groups[i]))));
+    if (!in_report) {
+      row.push_back(above[i].empty() ? "none" : join(above[i], ", ", ", "));
+      row.push_back(below[i].empty() ? "none" : join(below[i], ", ", ", "));
+    }
     legend.rows.push_back(std::move(row));
   }
   markup::Table m{{""}, {false}, {}};
@@ -161,14 +185,23 @@ std::string pair_matrix(const Context& ctx, const st::GroupsResult& g,
     for (std::size_t j = 0; j < k; ++j) row.push_back(i == j ? "" : cells[i][j]);
     m.rows.push_back(std::move(row));
   }
+  const std::string cell_text = fmt::format(
+      "Each cell: the Holm-adjusted Welch p of the row's condition against the column's "
+      "(`*`: below alpha = {}) / the A12 of the row over the column (the probability that "
+      "a run of the row ends above one of the column). Every pair's full line is in "
+      "`run_level_pairs.csv`.\n\n",
+      ctx.alpha_text);
+  if (in_report) return legend.text() + "\n" + cell_text + m.text() + "\n";
+  ctx.files.write(kMatrixFile,
+                  fmt::format("# Run-level matrix: {}\n\n{}\n{}{}", ctx.results.manifest.study_name,
+                              legend.text(), cell_text, m.text()));
   return legend.text() + "\n" +
          fmt::format(
-             "Each cell: the Holm-adjusted Welch p of the row's condition against the column's "
-             "(`*`: below alpha = {}) / the A12 of the row over the column (the probability that "
-             "a run of the row ends above one of the column). Every pair's full line is in "
-             "`run_level_pairs.csv`.\n\n",
-             ctx.alpha_text) +
-         m.text() + "\n";
+             "*Significantly above* / *below*: the conditions from which the row's differs with "
+             "a Holm-adjusted Welch p below alpha = {}, on the side its A12 gives. With {} "
+             "conditions the {} x {} matrix of adjusted p-values and A12 is too wide for this "
+             "page: it is in `{}`.\n\n",
+             ctx.alpha_text, k, k, k, kMatrixFile);
 }
 
 // The verdict of a study with many pairs: how many differ, and the largest effects.
@@ -321,6 +354,7 @@ class RunLevel final : public Section {
          "mann_whitney_p", "mann_whitney_p_holm", "hedges_g", "a12", "a12_magnitude"},
         {}};
     markup::Csv kcsv{{"test", "statistic", "df", "p", "conditions"}, {}};
+    ctx.files.remove(kMatrixFile);  // a previous report's, of a study with more conditions
     if (ctx.with_runs.size() < 2) {
       const std::size_t min_runs = ctx.min_runs;
       md += fmt::format(
@@ -340,7 +374,9 @@ class RunLevel final : public Section {
     }
     ctx.files.write("run_level_pairs.csv", pcsv);
     ctx.files.write("run_level_kruskal_wallis.csv", kcsv);
-    md += "Files: `run_level_pairs.csv`, `run_level_kruskal_wallis.csv` (also Welch's ANOVA).\n\n";
+    md += fmt::format(
+        "Files: `run_level_pairs.csv`, `run_level_kruskal_wallis.csv` (also Welch's ANOVA){}.\n\n",
+        ctx.with_runs.size() > kMatrixInReport ? fmt::format(", `{}`", kMatrixFile) : "");
   }
 };
 

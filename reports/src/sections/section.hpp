@@ -65,8 +65,11 @@ struct Context {
 
   const std::string& condition_name(std::size_t i) const;
   // The value of a config key across the conditions: one value when they agree, else
-  // "a (ff), b (td1)"; numbers in their shortest form; "?" where a condition lacks the key.
+  // "a (ff), b (td1)", or with more than kConditionsNamedPerValue conditions each distinct
+  // value with its count, "a (12 conditions), b (24 conditions)"; numbers in their shortest
+  // form; "?" where a condition lacks the key.
   std::string value_across(const std::string& key) const;
+  static constexpr std::size_t kConditionsNamedPerValue = 6;
   // The study's factors (its sweeps; "base" first), as the manifest names them; empty without
   // sweeps. Every condition has a level of each.
   std::vector<std::string> factor_names() const;

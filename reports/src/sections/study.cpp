@@ -88,7 +88,10 @@ void write_settings(const Context& ctx, std::string& md) {
   };
   const auto value = [&](const std::string& key) { return ctx.value_across(key); };
   both("Study", markup::escape(m.study_name), m.study_name);
-  both("Conditions", fmt::format("{} ({})", markup::join(names, ", ", ", "), k),
+  both("Conditions",
+       k <= Context::kConditionsNamedPerValue
+           ? fmt::format("{} ({})", markup::join(names, ", ", ", "), k)
+           : fmt::format("{}, listed in the table below", k),
        fmt::format("{}", k));
   both("Runs per condition", fmt::format("{}", m.runs), fmt::format("{}", m.runs));
   const std::string gens = value("pso.generations");

@@ -1,7 +1,8 @@
-// The run-level matrix of a study with more than 6 pairs, from a real tiny sweep study of 5
-// conditions: the legend, the k x k layout, and cells whose Holm-adjusted Welch p and A12 are
-// recomputed here from study.csv, independently of the statistics module (Welch's t and df by
-// hand, the t tail from Boost.Math, Holm's step-down by hand, A12 by counting pairs).
+// A report of many conditions. The run-level matrix of a study with more than 6 pairs, from a
+// real tiny sweep study of 5 conditions: the legend, the k x k layout, and cells whose
+// Holm-adjusted Welch p and A12 are recomputed here from study.csv, independently of the statistics
+// module (Welch's t and df by hand, the t tail from Boost.Math, Holm's step-down by hand, A12 by
+// counting pairs).
 #include <fmt/core.h>
 #include <gtest/gtest.h>
 
@@ -11,8 +12,11 @@
 #include <map>
 #include <numeric>
 #include <regex>
+#include <set>
 #include <sstream>
 
+#include "mightysim/reports/plot.hpp"
+#include "mightysim/reports/report.hpp"
 #include "test_support.hpp"
 
 namespace {
@@ -211,6 +215,111 @@ TEST(ReportRunLevelMatrix, FiveConditionsGiveALegendAndAMatrixOfHolmPAndA12) {
                                 significant)),
             std::string::npos)
       << md;
+}
+
+}  // namespace
+
+namespace {
+
+// Above 12 conditions the matrix leaves report.md for run_level_matrix.md, and the legend says
+// which conditions each differs from: checked against run_level_pairs.csv's Holm-adjusted
+// Welch p and A12, read back here. The folder is synthetic (13 conditions drifting apart).
+TEST(ReportRunLevelMatrix, ThirteenConditionsPutTheMatrixInItsOwnFile) {
+  TempDir tmp;
+  FakeStudy f;
+  f.conditions.clear();
+  for (int i = 0; i < 13; ++i) f.conditions.push_back(fmt::format("c{}", i + 1));
+  f.runs = 6;
+  f.generations = 20;
+  f.drift = 2;
+  write_fake_study(tmp.path() / "res", f);
+  mightysim::reports::ReportOptions quiet;
+  quiet.print_warnings = false;
+  mightysim::reports::write_report(tmp.path() / "res", tmp.path() / "rep", quiet);
+  const std::string md = read_text(tmp.path() / "rep" / "report.md");
+  const std::string file = read_text(tmp.path() / "rep" / "run_level_matrix.md");
+  EXPECT_EQ(md.find("|  | C1 | C2 |"), std::string::npos) << "the matrix is still in report.md";
+  std::string header = "|  |";
+  for (int j = 1; j <= 13; ++j) header += fmt::format(" C{} |", j);
+  EXPECT_NE(file.find(header + "\n"), std::string::npos) << file;
+  EXPECT_NE(file.find("| **C13** |"), std::string::npos);
+  EXPECT_NE(md.find("it is in `run_level_matrix.md`"), std::string::npos);
+
+  std::vector<std::set<std::string>> above(13), below(13);
+  const CsvFile pairs = read_csv(tmp.path() / "rep" / "run_level_pairs.csv");
+  ASSERT_EQ(pairs.rows.size(), 78u);
+  std::size_t differ = 0;
+  for (const auto& row : pairs.rows) {
+    const int a = std::stoi(row[pairs.column("first")].substr(1)) - 1;
+    const int b = std::stoi(row[pairs.column("second")].substr(1)) - 1;
+    if (std::stod(row[pairs.column("welch_p_holm")]) >= 0.05) continue;
+    ++differ;
+    const bool first_higher = std::stod(row[pairs.column("a12")]) >= 0.5;
+    const int hi = first_higher ? a : b, lo = first_higher ? b : a;
+    above[hi].insert(fmt::format("C{}", lo + 1));
+    below[lo].insert(fmt::format("C{}", hi + 1));
+  }
+  EXPECT_GT(differ, 0u);
+  EXPECT_LT(differ, 78u);
+  const auto listed = [](const std::string& cell) {
+    std::set<std::string> out;
+    if (cell == "none") return out;
+    std::stringstream in(cell);
+    for (std::string item; std::getline(in, item, ',');)
+      out.insert(item.substr(item.find_first_not_of(' ')));
+    return out;
+  };
+  for (int i = 0; i < 13; ++i) {
+    const auto at = md.find(fmt::format("| C{} | c{} |", i + 1, i + 1));
+    ASSERT_NE(at, std::string::npos) << i;
+    const std::vector<std::string> row = cells_of(md.substr(at, md.find('\n', at) - at));
+    ASSERT_EQ(row.size(), 7u);
+    EXPECT_EQ(listed(row[5]), above[i]) << row[5];
+    EXPECT_EQ(listed(row[6]), below[i]) << row[6];
+  }
+}
+
+}  // namespace
+
+namespace {
+
+// 36 curves (configs/pso-variants.ini): every one its own colour and dash pair, and the legend
+// (one entry per curve and the band's line) inside the figure, which grows to hold it.
+TEST(ReportManySeries, ThirtySixCurvesHaveDistinctStylesAndALegendThatFits) {
+  namespace plot = mightysim::reports::plot;
+  std::set<std::pair<std::string, std::string>> styles;
+  for (std::size_t i = 0; i < 36; ++i) {
+    const auto st = plot::series_style(i);
+    styles.insert({st.colour, st.dash});
+  }
+  EXPECT_EQ(styles.size(), 36u);
+  plot::LineChart chart;
+  chart.title = "many";
+  for (int i = 0; i < 36; ++i) {
+    plot::Series s;
+    s.label = fmt::format("constriction_delay{}_topologyvon_neumann (n = 10)", i);
+    s.x = {0, 1, 2};
+    s.y = {1.0 * i, 2.0 * i, 3.0 * i};
+    chart.series.push_back(s);
+  }
+  const std::string svg = plot::line_chart_svg(chart);
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(
+      svg, m, std::regex(R"re(<svg [^>]*width="([0-9.]+)" height="([0-9.]+)")re")));
+  const double width = std::stod(m[1]), height = std::stod(m[2]);
+  const auto legend = svg_elements(svg, "line", "legend");
+  ASSERT_EQ(legend.size(), 36u);
+  for (const auto& line : legend) {
+    EXPECT_LT(std::stod(line.at("y1")) + 9, height);
+    EXPECT_LE(std::stod(line.at("x2")), width);
+  }
+  ASSERT_EQ(svg_elements(svg, "polyline", "series").size(), 36u);
+  // The plot area (the framed rectangle) keeps at least half of the default width.
+  ASSERT_TRUE(std::regex_search(
+      svg, m,
+      std::regex(
+          R"re(<rect x="[0-9.]+" y="[0-9.]+" width="([0-9.]+)" height="[0-9.]+" fill="none")re")));
+  EXPECT_GE(std::stod(m[1]), 440);
 }
 
 }  // namespace
