@@ -244,6 +244,24 @@ TEST(ReportRunLevelMatrix, ThirteenConditionsPutTheMatrixInItsOwnFile) {
   EXPECT_NE(file.find(header + "\n"), std::string::npos) << file;
   EXPECT_NE(file.find("| **C13** |"), std::string::npos);
   EXPECT_NE(md.find("it is in `run_level_matrix.md`"), std::string::npos);
+  // The paper's 78 tables and their one-line summary are in paper_tables.md; report.md counts
+  // the pairs whose means differ by the paper's method, as the summary's lines say.
+  const std::string paper = read_text(tmp.path() / "rep" / "paper_tables.md");
+  std::size_t summary_lines = 0, differing = 0;
+  {
+    std::stringstream in(paper);
+    for (std::string line; std::getline(in, line);)
+      if (std::regex_match(line, std::regex(R"(\| [0-9]+ \| c[0-9]+ vs c[0-9]+ \|.*)"))) {
+        ++summary_lines;
+        differing += line.find("| **the means differ** |") != std::string::npos;
+      }
+  }
+  EXPECT_EQ(summary_lines, 78u);
+  EXPECT_EQ(md.find("| Table | Pair |"), std::string::npos);
+  EXPECT_NE(md.find(fmt::format("By the paper's method {} of the 78 pairs' mean curves differ",
+                                differing)),
+            std::string::npos)
+      << md;
 
   std::vector<std::set<std::string>> above(13), below(13);
   const CsvFile pairs = read_csv(tmp.path() / "rep" / "run_level_pairs.csv");

@@ -71,11 +71,14 @@ std::string paper_rule_note(const st::FTestResult& f, const st::PooledTTestResul
 struct PairLine {
   std::string f = markup::kUndefined, variances = markup::kUndefined, test = markup::kUndefined,
               t = markup::kUndefined, p = markup::kUndefined, decision = "no test";
+  bool means_differ = false;
 };
 
 // Up to this many pairs (4 conditions) report.md prints every table; beyond it a summary, with
 // the tables in paper_tables.md.
 constexpr std::size_t kListedPairs = 6;
+// Beyond this many conditions (66 pairs) even the one-line summary goes to paper_tables.md.
+constexpr std::size_t kSummarisedConditions = 12;
 
 // Table N for conditions a and b, and its CSV.
 PairLine write_pair(const Context& ctx, std::size_t table_no, std::size_t a, std::size_t b,
@@ -134,6 +137,7 @@ PairLine write_pair(const Context& ctx, std::size_t table_no, std::size_t a, std
     line.t = significant(*t);
     line.p = significant(p2);
     line.decision = differ ? "**the means differ**" : "no difference";
+    line.means_differ = differ;
   } else {
     md += "Decision: t is undefined (both curves are constant): no test.\n\n";
     csv.rows.push_back({tt.title, "Decision", "Undefined", ""});
@@ -238,11 +242,12 @@ class PaperTests final : public Section {
         {"Table", "Pair", "F", "Variances", "t-test", "t", "Two-tail p", "Decision"},
         {false, false, true, false, false, true, true, false},
         {}};
-    std::size_t table_no = 2;
+    std::size_t table_no = 2, differ = 0;
     for (std::size_t ai = 0; ai < with_data.size(); ++ai)
       for (std::size_t bi = ai + 1; bi < with_data.size(); ++bi, ++table_no) {
         const std::size_t a = with_data[ai], b = with_data[bi];
         const PairLine l = write_pair(ctx, table_no, a, b, series, tables);
+        differ += l.means_differ;
         summary.rows.push_back(
             {fmt::format("{}", table_no),
              markup::escape(pair_name(ctx.condition_name(a), ctx.condition_name(b))), l.f,
@@ -252,16 +257,25 @@ class PaperTests final : public Section {
       md += tables;
       ctx.files.remove("paper_tables.md");  // a previous report's, of a study with more pairs
     } else {
-      md += fmt::format(
-          "With {} pairs the tables are in `paper_tables.md` (and one CSV file per pair); here "
+      const std::string legend = fmt::format(
           "one line per pair: the F-test's F and the variances it decided, the t-test it chose, "
-          "and that test's t and two-tail p.\n\n",
-          pairs);
-      md += summary.text() + "\n";
+          "and that test's t and two-tail p.\n\n");
+      const bool summarised = with_data.size() <= kSummarisedConditions;
+      if (summarised)
+        md += fmt::format(
+            "With {} pairs the tables are in `paper_tables.md` (and one CSV file per pair); "
+            "here {}{}\n",
+            pairs, legend, summary.text());
+      else
+        md += fmt::format(
+            "With {} conditions and {} pairs the tables are in `paper_tables.md`, which opens "
+            "with one line per pair (and one CSV file per pair). By the paper's method {} of the "
+            "{} pairs' mean curves differ (two-tail p below alpha = {}).\n\n",
+            with_data.size(), pairs, differ, pairs, ctx.alpha_text);
       ctx.files.write("paper_tables.md",
                       fmt::format("# {}: the paper's tables, pair by pair\n\n",
                                   markup::escape(ctx.results.manifest.study_name)) +
-                          tables);
+                          (summarised ? "" : "Here " + legend + summary.text() + "\n") + tables);
     }
     if (!with_data.empty()) write_autocorrelation(ctx, series, md);
   }
