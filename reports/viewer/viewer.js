@@ -34,6 +34,12 @@
     ['#0072B2', ''], ['#E69F00', '9 4'], ['#000000', '2 3'], ['#CC79A7', '12 3 3 3'],
     ['#009E73', '6 2 2 2 2 2'], ['#D55E00', '4 4'], ['#56B4E9', '14 4'], ['#666666', '1 2']
   ];
+  // Series i's [colour, dash], as series_style: beyond the 8, the colour cycles and the dash
+  // shifts by the cycle.
+  function seriesStyle(i) {
+    var n = SERIES.length, cycle = Math.floor(i / n);
+    return [SERIES[i % n][0], SERIES[(i + cycle) % n][1]];
+  }
 
   var data = JSON.parse(document.getElementById('viewer-data').textContent);
   var options = parseHash(window.location.hash);
@@ -514,11 +520,17 @@
 
   function buildCurves() {
     var element = document.getElementById('curves');
-    var width = 860, height = 380, left = 70, right = 190, top = 14, bottom = 46;
+    var series = data.conditions.filter(function (c) { return c.curve.length > 0; });
+    // The legend (20 px an entry, about 7 px a character) sets the right margin and, with many
+    // conditions, the height.
+    var longest = 0;
+    series.forEach(function (c) { longest = Math.max(longest, c.name.length + 10); });
+    var left = 70, top = 14, bottom = 46, right = Math.max(190, 60 + 7 * longest);
+    var width = Math.max(860, left + right + 430);
+    var height = Math.max(380, top + 12 + 20 * series.length + bottom);
     element.setAttribute('width', width);
     element.setAttribute('height', height);
     element.setAttribute('viewBox', '0 0 ' + width + ' ' + height);
-    var series = data.conditions.filter(function (c) { return c.curve.length > 0; });
     if (series.length === 0) {
       svg('text', { x: 20, y: 30 }, element).textContent = 'No complete trial: no curves.';
       return;
@@ -561,7 +573,7 @@
         'Mean gbest fitness across runs';
     var legend = svg('g', { 'font-size': 12 }, element);
     series.forEach(function (c, i) {
-      var style = SERIES[i % SERIES.length];
+      var style = seriesStyle(i);
       var points = c.curve.map(function (value, gen) { return X(gen) + ',' + Y(value); });
       var attributes = { 'class': 'series', 'data-label': c.name, points: points.join(' '),
                          fill: 'none', stroke: style[0], 'stroke-width': 2 };
@@ -578,7 +590,7 @@
     var cursor = svg('line', { y1: top, y2: top + ph, stroke: '#000000', 'stroke-width': 0.8,
                                visibility: 'hidden' }, element);
     var dots = series.map(function (c, i) {
-      return svg('circle', { r: 3.5, fill: SERIES[i % SERIES.length][0], visibility: 'hidden' },
+      return svg('circle', { r: 3.5, fill: seriesStyle(i)[0], visibility: 'hidden' },
                  element);
     });
     var readout = document.getElementById('curve-readout');

@@ -186,10 +186,11 @@ TEST(ReportRunLevelMatrix, FiveConditionsGiveALegendAndAMatrixOfHolmPAndA12) {
       expect_two_digits(m[1], adjusted[n], where + " Holm-adjusted Welch p");
       EXPECT_EQ(m[2].matched, adjusted[n] < 0.05) << where;
       const double a = upper ? a12(groups[i], groups[j]) : a12(groups[j], groups[i]);
-      if (a == 0)
+      if (a == 0) {
         EXPECT_EQ(m[3], "0") << where;
-      else
+      } else {
         expect_two_digits(m[3], a, where + " A12");
+      }
     }
     significant += adjusted[n] < 0.05;
     between += a12(groups[i], groups[j]) > 0 && a12(groups[i], groups[j]) < 1;
