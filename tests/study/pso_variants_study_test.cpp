@@ -115,7 +115,10 @@ TEST(StudyCliPso, EveryVariantAndTopologyRunsEndToEnd) {
   EXPECT_EQ(rows, kConditions * kRuns * kRows);
   // The report read every trial (the reader takes generations.csv's columns by name).
   const std::string report = slurp(one / "report" / "report.md");
-  EXPECT_NE(report.find("fips_von_neumann"), std::string::npos);
+  EXPECT_NE(report.find("| fips\\_von\\_neumann |"), std::string::npos);  // Table 1's row
+  const std::string trials = std::to_string(kConditions * kRuns);
+  EXPECT_NE(report.find("| Trials complete | " + trials + " of " + trials + " |"),
+            std::string::npos);
   EXPECT_EQ(report.find("Incomplete results"), std::string::npos);
 }
 
