@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <map>
+#include <optional>
 #include <set>
 
 #include "mightysim/config/parameters.hpp"
@@ -55,6 +56,43 @@ std::vector<int> study_key_lines(const std::string& path, std::string_view key) 
   return lines;
 }
 
+// A condition or sweep line, `HEAD: REST`, split at its first ':' and trimmed; nullopt when
+// it has no ':'.
+std::optional<std::pair<std::string, std::string>> split_head(const std::string& text) {
+  const auto colon = text.find(':');
+  if (colon == std::string::npos) return std::nullopt;
+  return std::pair{std::string(trim(std::string_view(text).substr(0, colon))),
+                   std::string(trim(std::string_view(text).substr(colon + 1)))};
+}
+
+// Why a condition or sweep cannot name `key`, which is no config key.
+std::string unknown_key_reason(const std::string& key) {
+  const std::string hint = key.rfind("study.", 0) == 0
+                               ? " (study.* keys cannot vary between conditions)"
+                               : " (see mightysim study --help)";
+  return fmt::format("unknown key '{}'{}", key, hint);
+}
+
+// Each value of the repeatable [study] key `key` (study.condition, study.sweep) with where it
+// came from: FILE:LINE when the config file gave it, else the command line.
+std::vector<std::pair<std::string, std::string>> study_values_with_sources(
+    const OptionValues& given, const OptionSources& sources, const std::string& key) {
+  std::vector<std::pair<std::string, std::string>> out;
+  const auto found = given.find(key);
+  if (found == given.end()) return out;
+  const std::vector<std::string>& values = found->second;
+  const bool from_file = !sources.from_command_line.count(key) && !sources.config_path.empty();
+  const std::vector<int> lines =
+      from_file ? study_key_lines(sources.config_path, std::string_view(key).substr(6))
+                : std::vector<int>{};
+  for (std::size_t i = 0; i < values.size(); ++i) {
+    std::string where = from_file ? sources.config_path : "command line";
+    if (from_file && i < lines.size()) where += fmt::format(":{}", lines[i]);
+    out.emplace_back(values[i], std::move(where));
+  }
+  return out;
+}
+
 }  // namespace
 
 const std::vector<StudyParameter>& study_parameters() {
@@ -100,14 +138,14 @@ ConditionSpec parse_condition(const std::string& text, const std::string& source
   const auto fail = [&](const std::string& reason) -> InputError {
     return InputError(fmt::format("{}: study.condition = '{}': {}", source, trim(text), reason));
   };
-  const auto colon = text.find(':');
-  if (colon == std::string::npos) throw fail("expected 'NAME: section.key=value, ...' (no ':')");
+  const auto parts = split_head(text);
+  if (!parts) throw fail("expected 'NAME: section.key=value, ...' (no ':')");
+  const auto& [name, rest] = *parts;
   ConditionSpec spec;
   spec.source = source;
-  spec.name = std::string(trim(std::string_view(text).substr(0, colon)));
+  spec.name = name;
   if (spec.name.empty()) throw fail("the condition has no name before ':'");
   check_name("condition name", spec.name, fmt::format("{}: study.condition", source));
-  const std::string rest(trim(std::string_view(text).substr(colon + 1)));
   if (rest.empty()) return spec;  // a condition equal to the base config
   for (const std::string_view raw_item : split(rest, ',')) {
     const std::string item(trim(raw_item));
@@ -118,12 +156,7 @@ ConditionSpec parse_condition(const std::string& text, const std::string& source
     const std::string key(trim(std::string_view(item).substr(0, eq)));
     const std::string value(trim(std::string_view(item).substr(eq + 1)));
     const Parameter* p = find_parameter(key);
-    if (!p) {
-      const std::string hint = key.rfind("study.", 0) == 0
-                                   ? " (study.* keys cannot vary between conditions)"
-                                   : " (see mightysim study --help)";
-      throw fail(fmt::format("unknown key '{}'{}", key, hint));
-    }
+    if (!p) throw fail(unknown_key_reason(key));
     if (value.empty()) throw fail(fmt::format("'{}' has no value", key));
     if (p->repeatable) {
       for (const auto& v : split(value, ';')) {
@@ -149,22 +182,17 @@ SweepSpec parse_sweep(const std::string& text, const std::string& source) {
   const auto fail = [&](const std::string& reason) -> InputError {
     return InputError(fmt::format("{}: study.sweep = '{}': {}", source, trim(text), reason));
   };
-  const auto colon = text.find(':');
-  if (colon == std::string::npos) throw fail("expected 'KEY: v1, v2, ...' (no ':')");
+  const auto parts = split_head(text);
+  if (!parts) throw fail("expected 'KEY: v1, v2, ...' (no ':')");
+  const auto& [keys, rest] = *parts;
   SweepSpec sweep;
   sweep.source = source;
-  const std::string keys(trim(std::string_view(text).substr(0, colon)));
   if (keys.empty()) throw fail("no key before ':'");
   for (const std::string_view raw : split(keys, '+')) {
     const std::string key(trim(raw));
     if (key.empty()) throw fail("an empty key between '+'");
     const Parameter* p = find_parameter(key);
-    if (!p) {
-      const std::string hint = key.rfind("study.", 0) == 0
-                                   ? " (study.* keys cannot vary between conditions)"
-                                   : " (see mightysim study --help)";
-      throw fail(fmt::format("unknown key '{}'{}", key, hint));
-    }
+    if (!p) throw fail(unknown_key_reason(key));
     if (p->repeatable)
       throw fail(
           fmt::format("'{}' is repeatable and cannot be swept; list conditions instead", key));
@@ -172,7 +200,6 @@ SweepSpec parse_sweep(const std::string& text, const std::string& source) {
       throw fail(fmt::format("'{}' is given twice", key));
     sweep.keys.push_back(key);
   }
-  const std::string rest(trim(std::string_view(text).substr(colon + 1)));
   if (rest.empty()) throw fail("no values after ':'");
   for (const std::string_view raw : split(rest, ',')) {
     const std::string value(trim(raw));
@@ -307,30 +334,10 @@ StudySettings build_study_settings(const OptionValues& given, const OptionSource
     }
     throw;
   }
-  if (const auto found = given.find("study.condition"); found != given.end()) {
-    const std::vector<std::string>& values = found->second;
-    const bool from_file =
-        !sources.from_command_line.count("study.condition") && !sources.config_path.empty();
-    const std::vector<int> lines =
-        from_file ? study_key_lines(sources.config_path, "condition") : std::vector<int>{};
-    for (std::size_t i = 0; i < values.size(); ++i) {
-      std::string where = from_file ? sources.config_path : "command line";
-      if (from_file && i < lines.size()) where += fmt::format(":{}", lines[i]);
-      s.conditions.push_back(parse_condition(values[i], where));
-    }
-  }
-  if (const auto found = given.find("study.sweep"); found != given.end()) {
-    const std::vector<std::string>& values = found->second;
-    const bool from_file =
-        !sources.from_command_line.count("study.sweep") && !sources.config_path.empty();
-    const std::vector<int> lines =
-        from_file ? study_key_lines(sources.config_path, "sweep") : std::vector<int>{};
-    for (std::size_t i = 0; i < values.size(); ++i) {
-      std::string where = from_file ? sources.config_path : "command line";
-      if (from_file && i < lines.size()) where += fmt::format(":{}", lines[i]);
-      s.sweeps.push_back(parse_sweep(values[i], where));
-    }
-  }
+  for (const auto& [text, where] : study_values_with_sources(given, sources, "study.condition"))
+    s.conditions.push_back(parse_condition(text, where));
+  for (const auto& [text, where] : study_values_with_sources(given, sources, "study.sweep"))
+    s.sweeps.push_back(parse_sweep(text, where));
   return s;
 }
 
