@@ -378,7 +378,20 @@ std::map<std::string, std::string> report_files(const fs::path& dir) {
 
 // ---- a real small study -----------------------------------------------------------------------
 
-class RealStudy : public ::testing::Test {
+// A study run once for all tests of the fixture Derived (its SetUpTestSuite writes results()).
+template <class Derived>
+class SharedStudy : public ::testing::Test {
+ protected:
+  static void TearDownTestSuite() {
+    delete dir_;
+    dir_ = nullptr;
+  }
+  static fs::path results() { return dir_->path() / "res"; }
+  static fs::path report() { return dir_->path() / "res" / "report"; }
+  static inline TempDir* dir_ = nullptr;
+};
+
+class RealStudy : public SharedStudy<RealStudy> {
  protected:
   static void SetUpTestSuite() {
     dir_ = new TempDir();
@@ -396,15 +409,7 @@ class RealStudy : public ::testing::Test {
     ASSERT_EQ(rep.status, 0) << rep.err;
     ASSERT_TRUE(rep.err.empty()) << rep.err;
   }
-  static void TearDownTestSuite() {
-    delete dir_;
-    dir_ = nullptr;
-  }
-  static fs::path results() { return dir_->path() / "res"; }
-  static fs::path report() { return dir_->path() / "res" / "report"; }
-  static TempDir* dir_;
 };
-TempDir* RealStudy::dir_ = nullptr;
 
 TEST_F(RealStudy, WritesEveryFile) {
   for (const char* f :
@@ -489,7 +494,7 @@ TEST_F(RealStudy, RecordedAndReplayedAgreeExactlyUnderTheCleanProfile) {
 
 // The listing carries state between evaluations (fitness.state = carried): a recorded best may
 // replay otherwise from a clean state, and the report says by how much.
-class ListingStudy : public ::testing::Test {
+class ListingStudy : public SharedStudy<ListingStudy> {
  protected:
   static void SetUpTestSuite() {
     dir_ = new TempDir();
@@ -503,15 +508,7 @@ class ListingStudy : public ::testing::Test {
     const auto rep = run_mightysim({"report", results().string()});
     ASSERT_EQ(rep.status, 0) << rep.err;
   }
-  static void TearDownTestSuite() {
-    delete dir_;
-    dir_ = nullptr;
-  }
-  static fs::path results() { return dir_->path() / "res"; }
-  static fs::path report() { return dir_->path() / "res" / "report"; }
-  static TempDir* dir_;
 };
-TempDir* ListingStudy::dir_ = nullptr;
 
 TEST_F(ListingStudy, ReplayCsvAndSectionGiveTheDifferencesOfTheSummaries) {
   const auto differences = check_replay_csv(results(), report());

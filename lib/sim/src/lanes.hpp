@@ -5,14 +5,24 @@
 #include <Eigen/Core>
 #include <bit>
 #include <cmath>
+#include <cstddef>
 #include <cstdint>
 #include <cstring>
 #include <numbers>
+#include <vector>
 
 namespace mightysim::detail {
 
 constexpr int kLanes = 8;
 using Lane = Eigen::Array<double, kLanes, 1>;
+
+// Copies slot `from`'s lane of every one of a block's `per_block` Lanes in v (blocks of kLanes
+// slots, stored block after block) to slot `to`: a finished slot takes the last active one.
+inline void move_lane(std::vector<Lane>& v, int per_block, int from, int to) {
+  const std::size_t bf = static_cast<std::size_t>(from / kLanes) * per_block;
+  const std::size_t bt = static_cast<std::size_t>(to / kLanes) * per_block;
+  for (int j = 0; j < per_block; ++j) v[bt + j][to % kLanes] = v[bf + j][from % kLanes];
+}
 
 constexpr double kTwoPi = 2 * std::numbers::pi;
 

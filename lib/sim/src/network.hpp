@@ -74,16 +74,10 @@ struct NetworkLanes {
 
   // Moves slot `from` into slot `to` (inputs and weights).
   void move_slot(int from, int to) {
-    const int bf = from / kLanes, kf = from % kLanes, bt = to / kLanes, kt = to % kLanes;
-    const auto copy_lanes = [&](std::vector<Lane>& v, int per_block) {
-      for (int j = 0; j < per_block; ++j)
-        v[static_cast<std::size_t>(bt) * per_block + j][kt] =
-            v[static_cast<std::size_t>(bf) * per_block + j][kf];
-    };
-    copy_lanes(in, inputs);
-    copy_lanes(prev_in, inputs);
-    copy_lanes(w_ih, inputs * hidden);
-    copy_lanes(w_ho, hidden * NetworkShape::kOutputs);
+    move_lane(in, inputs, from, to);
+    move_lane(prev_in, inputs, from, to);
+    move_lane(w_ih, inputs * hidden, from, to);
+    move_lane(w_ho, hidden * NetworkShape::kOutputs, from, to);
   }
 
   // The input sums of hidden units h .. h + kUnits - 1 of a block, each in input order, kept in

@@ -56,17 +56,11 @@ struct Repeats {
     snap_spin[b][k] = snap_flag[b][k] = 0;
   }
   void move_slot(int from, int to) {
-    const int bf = from / kLanes, kf = from % kLanes, bt = to / kLanes, kt = to % kLanes;
-    const auto copy_lanes = [&](std::vector<Lane>& v, int per_block) {
-      for (int j = 0; j < per_block; ++j)
-        v[static_cast<std::size_t>(bt) * per_block + j][kt] =
-            v[static_cast<std::size_t>(bf) * per_block + j][kf];
-    };
-    copy_lanes(snap_in, inputs);
-    copy_lanes(snap_pose, 4);
-    copy_lanes(snap_spin, 1);
-    copy_lanes(snap_flag, 1);
-    copy_lanes(snap_turns, kCycleWindow);
+    move_lane(snap_in, inputs, from, to);
+    move_lane(snap_pose, 4, from, to);
+    move_lane(snap_spin, 1, from, to);
+    move_lane(snap_flag, 1, from, to);
+    move_lane(snap_turns, kCycleWindow, from, to);
     repeat[to] = repeat[from];
   }
 
