@@ -49,11 +49,16 @@ find_package(GTest REQUIRED)
 include(cmake/package.cmake)
 add_subdirectory(stats)
 add_subdirectory(lib)
-# The sanitizer presets compile at -O1 -g1 (line tables: stack traces keep file and line): at
-# -O2 -g a large test file took 2.2 times the compile time. The simulator kernel, where the
-# tests spend their run time, keeps -O2.
+# The sanitizer presets compile at -O0 -g1 (asan) and -O1 -g1 (tsan), with line tables so that
+# stack traces keep file and line: their compile time is most of CI's (docs/reliability.md, "CI
+# cost"). Under ASan + UBSan a large test file took 34 s at -O0, 82 s at -O1 and 2.2 times that
+# at -O2 -g. The simulator kernel, where the tests spend their run time, keeps -O2. So does the
+# SHA-256, uninstrumented: `mightysim slurm` hashes its own binary, 90 MB in these builds, and
+# instrumented that took 3 s a call (the Sha256 tests check its digests against sha256sum's).
 if(MIGHTYSIM_SANITIZE OR MIGHTYSIM_TSAN)
   target_compile_options(mightysim_sim PRIVATE -O2)
+  set_source_files_properties(lib/core/src/sha256.cpp TARGET_DIRECTORY mightysim_core
+                              PROPERTIES COMPILE_OPTIONS "-O2;-fno-sanitize=all")
 endif()
 add_subdirectory(reports)
 add_subdirectory(apps)

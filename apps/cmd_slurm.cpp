@@ -190,7 +190,6 @@ int run_slurm(const Args& args) {
   if (job.out.has_parent_path() && !job.out.has_filename()) job.out = job.out.parent_path();
   job.binary = fs::read_symlink("/proc/self/exe", ec);
   if (ec) throw std::runtime_error(fmt::format("cannot read /proc/self/exe: {}", ec.message()));
-  job.binary_sha256 = sha256_file_hex(job.binary);
   job.study_name = manifest.study_name;
   job.program_version = MIGHTYSIM_VERSION;
   job.trials = static_cast<int>(manifest.trials.size());
@@ -209,6 +208,9 @@ int run_slurm(const Args& args) {
       throw InputError(fmt::format("--layout {}: expected shared or separate", layout));
   }
   validate_slurm_job(job);
+  // Hashed once the arguments are known to be good: bad ones fail at once, not after reading the
+  // whole binary.
+  job.binary_sha256 = sha256_file_hex(job.binary);
 
   check_folder_holds(job.out, manifest);
   if (job.layout == SlurmLayout::separate)

@@ -3,8 +3,8 @@
 // around). Every benchmark reports `ns_per_step`: CPU nanoseconds per robot step of the timed
 // loop (moves skipped as exact repeats count as steps: they are steps of the model).
 //
-//   build/release/bench/mightysim_bench --benchmark_repetitions=5 \
-//       --benchmark_report_aggregates_only=true [--benchmark_format=json]
+//   build/release/bench/mightysim_bench --benchmark_repetitions=5
+//       --benchmark_report_aggregates_only=true [--benchmark_format=json]   (one line)
 //
 // Names: generation_10_particles/delay:D (one swarm of the paper's size), lane_fill/particles:N
 // (1 = one robot alone, latency-bound; 8 = one full SIMD block; 16 = two),

@@ -1,9 +1,9 @@
 include(GoogleTest)
 
-# The test programs' own code is glue around the libraries, which keep -O3: at -O1 a large test
-# file compiles in two thirds of the CPU time (tests/reports/report_test.cpp: 44.7 s at -O3,
-# 30.3 s at -O1), and the suite runs no slower.
-add_compile_options($<$<CONFIG:Release>:-O1>)
+# The test programs' own code is glue around the libraries, which keep -O3: at -O0 a large test
+# file compiles in well under half the time (tests/reports/report_test.cpp: 44.7 s at -O3,
+# 27.6 s at -O1, 17.1 s at -O0), and the suite runs no slower.
+add_compile_options($<$<CONFIG:Release>:-O0>)
 
 # main() of every test program: GoogleTest's, where a failed SetUpTestSuite fails the suite's
 # tests instead of skipping them (support/gtest_main.cpp).

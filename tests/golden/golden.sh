@@ -7,8 +7,14 @@
 #   tests/golden/golden.sh BINARY SOURCE_DIR WORK_DIR --update
 #
 # Usage: golden.sh BINARY SOURCE_DIR WORK_DIR [--update | --only NAME]
+#
+# With MIGHTYSIM_TEST_BUDGET=small (the sanitizer pass) it checks only quick, battery and robust:
+# paper30 and listing30 took most of its 200 s under ASan, and the Release pass checks all five.
 set -euo pipefail
 binary=$1 source=$2 work=$3 mode=${4:-check} only=${5:-}
+if [[ "$mode" == check && "${MIGHTYSIM_TEST_BUDGET:-}" == small ]]; then
+  mode=--only only="quick battery robust"
+fi
 expected="$source/tests/golden/hashes.txt"
 
 # name | arguments after `study` (each study small: seconds in the Release build)
@@ -27,7 +33,7 @@ actual="$work/hashes.txt"
 for entry in "${studies[@]}"; do
   name=${entry%%|*}
   args=${entry#*|}
-  [[ "$mode" == --only && "$name" != "$only" ]] && continue
+  [[ "$mode" == --only && " $only " != *" $name "* ]] && continue
   # shellcheck disable=SC2086  # the arguments are words
   "$binary" study $args --out "$work/$name" --threads 2 --quiet --no-report
   (cd "$work/$name" &&
@@ -43,7 +49,8 @@ fi
 compare="$expected"
 if [[ "$mode" == --only ]]; then
   compare="$work/expected.txt"
-  grep "  $only/" "$expected" >"$compare" || true
+  : >"$compare"
+  for name in $only; do grep "  $name/" "$expected" >>"$compare" || true; done
 fi
 if ! diff -u "$compare" "$actual"; then
   echo "golden: result files differ from $compare (lines above: - expected, + actual)" >&2

@@ -323,7 +323,9 @@ TEST(PsoVariants, BoundaryClampAndReflectOneUpdateByHand) {
       EXPECT_LE(std::abs(pso.positions()[d]), 0.5);
     }
     EXPECT_EQ(crossed, 3) << "the test must throw particle 0 out of the box";
-    if (boundary == PsoBoundary::reflect) EXPECT_GE(folded_twice, 1);
+    if (boundary == PsoBoundary::reflect) {
+      EXPECT_GE(folded_twice, 1);
+    }
   }
 }
 

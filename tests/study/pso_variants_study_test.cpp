@@ -93,7 +93,9 @@ TEST(StudyCliPso, EveryVariantAndTopologyRunsEndToEnd) {
       const double diversity = std::stod(f[6]), speed = std::stod(f[7]);
       EXPECT_TRUE(std::isfinite(diversity) && diversity > 0) << trial << ": " << line;
       EXPECT_TRUE(std::isfinite(speed) && speed >= 0) << trial << ": " << line;
-      if (rows == 0) EXPECT_EQ(speed, 0.0) << trial;
+      if (rows == 0) {
+        EXPECT_EQ(speed, 0.0) << trial;
+      }
       moved += speed;
       ++rows;
     }

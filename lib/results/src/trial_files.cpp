@@ -105,36 +105,51 @@ std::string format_best_path(const std::vector<PathPoint>& path) {
   return out;
 }
 
-std::vector<PathPoint> parse_best_path(std::string_view text, const std::string& source) {
-  const auto bad = [&](const std::string& why) {
-    return InputError(fmt::format("{}: {}", source, why));
-  };
+namespace {
+
+// The rows of a tab-separated file with the given header: calls row(line_no, fields) for each
+// non-empty line after it, every one with `columns` fields. Names the file and line on error.
+template <typename Row>
+void parse_tsv_rows(std::string_view text, const std::string& source, std::string_view header,
+                    std::size_t columns, Row&& row) {
   const auto lines = split(text, '\n');
-  if (trim(lines[0]) != "x\ty\tphase") throw bad("header is not x<TAB>y<TAB>phase");
+  if (trim(lines[0]) != header) {
+    std::string shown;
+    for (const char c : header) shown += c == '\t' ? std::string("<TAB>") : std::string(1, c);
+    throw InputError(fmt::format("{}: header is not {}", source, shown));
+  }
   // A complete file ends with a line end (so split's last field is empty).
-  if (text.back() != '\n') throw bad("last line has no line end (truncated)");
-  std::vector<PathPoint> out;
-  out.reserve(lines.size() - 2);
+  if (text.back() != '\n')
+    throw InputError(fmt::format("{}: last line has no line end (truncated)", source));
   for (std::size_t i = 1; i + 1 < lines.size(); ++i) {
     const std::size_t line_no = i + 1;
     const auto line = trim(lines[i]);
     if (line.empty()) continue;
     const auto fields = split(line, '\t');
-    if (fields.size() != 3)
-      throw bad(fmt::format("line {}: {} fields where 3 were expected", line_no, fields.size()));
+    if (fields.size() != columns)
+      throw InputError(fmt::format("{}: line {}: {} fields where {} were expected", source, line_no,
+                                   fields.size(), columns));
+    row(line_no, fields);
+  }
+}
+
+Phase parse_phase(std::string_view field, const std::string& source, std::size_t line_no) {
+  if (field == "coverage") return Phase::coverage;
+  if (field == "charge") return Phase::charge;
+  throw InputError(fmt::format("{}: line {}: phase '{}' is neither coverage nor charge", source,
+                               line_no, field));
+}
+
+}  // namespace
+
+std::vector<PathPoint> parse_best_path(std::string_view text, const std::string& source) {
+  std::vector<PathPoint> out;
+  parse_tsv_rows(text, source, "x\ty\tphase", 3, [&](std::size_t line_no, const auto& fields) {
     const auto x = to_real(fields[0]);
     const auto y = to_real(fields[1]);
-    if (!x || !y) throw bad(fmt::format("line {}: not a number", line_no));
-    Phase phase;
-    if (fields[2] == "coverage")
-      phase = Phase::coverage;
-    else if (fields[2] == "charge")
-      phase = Phase::charge;
-    else
-      throw bad(
-          fmt::format("line {}: phase '{}' is neither coverage nor charge", line_no, fields[2]));
-    out.push_back({*x, *y, phase});
-  }
+    if (!x || !y) throw InputError(fmt::format("{}: line {}: not a number", source, line_no));
+    out.push_back({*x, *y, parse_phase(fields[2], source, line_no)});
+  });
   return out;
 }
 
@@ -151,40 +166,22 @@ std::string format_best_cells(const std::vector<CellMark>& cells) {
 }
 
 std::vector<CellMark> parse_best_cells(std::string_view text, const std::string& source) {
-  const auto bad = [&](const std::string& why) {
-    return InputError(fmt::format("{}: {}", source, why));
-  };
-  const auto lines = split(text, '\n');
-  if (trim(lines[0]) != "step\tphase\tcolumn\trow")
-    throw bad("header is not step<TAB>phase<TAB>column<TAB>row");
-  if (text.back() != '\n') throw bad("last line has no line end (truncated)");
   std::vector<CellMark> out;
-  out.reserve(lines.size() - 2);
-  for (std::size_t i = 1; i + 1 < lines.size(); ++i) {
-    const std::size_t line_no = i + 1;
-    const auto line = trim(lines[i]);
-    if (line.empty()) continue;
-    const auto fields = split(line, '\t');
-    if (fields.size() != 4)
-      throw bad(fmt::format("line {}: {} fields where 4 were expected", line_no, fields.size()));
-    CellMark c;
-    int* counts[] = {&c.step, &c.column, &c.row};
-    const std::string_view texts[] = {fields[0], fields[2], fields[3]};
-    for (int k = 0; k < 3; ++k) {
-      const auto v = to_real(texts[k]);
-      if (!v || *v < 0 || *v > 1e9 || *v != std::floor(*v))
-        throw bad(fmt::format("line {}: '{}' is not a count", line_no, texts[k]));
-      *counts[k] = static_cast<int>(*v);
-    }
-    if (fields[1] == "coverage")
-      c.phase = Phase::coverage;
-    else if (fields[1] == "charge")
-      c.phase = Phase::charge;
-    else
-      throw bad(
-          fmt::format("line {}: phase '{}' is neither coverage nor charge", line_no, fields[1]));
-    out.push_back(c);
-  }
+  parse_tsv_rows(
+      text, source, "step\tphase\tcolumn\trow", 4, [&](std::size_t line_no, const auto& fields) {
+        CellMark c;
+        int* counts[] = {&c.step, &c.column, &c.row};
+        const std::string_view texts[] = {fields[0], fields[2], fields[3]};
+        for (int k = 0; k < 3; ++k) {
+          const auto v = to_real(texts[k]);
+          if (!v || *v < 0 || *v > 1e9 || *v != std::floor(*v))
+            throw InputError(
+                fmt::format("{}: line {}: '{}' is not a count", source, line_no, texts[k]));
+          *counts[k] = static_cast<int>(*v);
+        }
+        c.phase = parse_phase(fields[1], source, line_no);
+        out.push_back(c);
+      });
   return out;
 }
 
