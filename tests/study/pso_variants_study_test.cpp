@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <sstream>
+#include <utility>
 
 #include <nlohmann/json.hpp>
 
@@ -125,3 +126,25 @@ TEST(StudyCliPso, EveryVariantAndTopologyRunsEndToEnd) {
 }
 
 }  // namespace
+
+// The shipped design studies (docs/pso.md, docs/reproduction.md "Ablation") must keep parsing and
+// running as the option set grows: each runs end to end at the smallest scale, with every
+// condition of its design (sizes counted by hand from the files' comments).
+TEST(StudyCliPso, ShippedDesignStudiesRunAtTheSmallestScale) {
+  const std::pair<const char*, int> studies[] = {
+      {"ablation.ini", 24},         // 3 architectures x 2 states x 2 stops x 2 values of c
+      {"pso-variants.ini", 36},     // 3 architectures x 3 update rules x 4 topologies
+      {"listing-options.ini", 14},  // the listing profile and 13 leave-one-out conditions
+  };
+  for (const auto& [name, conditions] : studies) {
+    const fs::path out = scratch(std::string("shipped_") + name);
+    const Result r =
+        run(V{"study", "--config", kSource + "/configs/" + name, "--out", out.string(),
+              "--study.runs", "1", "--pso.generations", "1", "--fitness.coverage_steps", "50",
+              "--fitness.charge_steps", "50", "--threads", "2", "--quiet", "--no-report"});
+    ASSERT_EQ(r.exit_code, 0) << name << ": " << r.output;
+    const auto manifest = nlohmann::json::parse(slurp(out / "manifest.json"));
+    EXPECT_EQ(manifest["conditions"].size(), static_cast<std::size_t>(conditions)) << name;
+    EXPECT_EQ(complete_trials(out), conditions) << name;
+  }
+}
