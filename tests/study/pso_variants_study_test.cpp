@@ -135,6 +135,7 @@ TEST(StudyCliPso, ShippedDesignStudiesRunAtTheSmallestScale) {
       {"ablation.ini", 24},         // 3 architectures x 2 states x 2 stops x 2 values of c
       {"pso-variants.ini", 36},     // 3 architectures x 3 update rules x 4 topologies
       {"listing-options.ini", 14},  // the listing profile and 13 leave-one-out conditions
+      {"pso-confirm.ini", 6},       // 3 architectures x 2 (rule, topology) pairs
   };
   for (const auto& [name, conditions] : studies) {
     const fs::path out = scratch(std::string("shipped_") + name);
